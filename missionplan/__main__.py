@@ -1,0 +1,5 @@
+"""``python -m missionplan`` runs the CLI."""
+
+from missionplan.cli.main import main
+
+main()

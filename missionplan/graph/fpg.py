@@ -87,12 +87,13 @@ class FeasiblePathsGraph:
             raise ValueError(f"edge_cost must be ({n}, {n}), got {cost.shape}")
         finite = np.where(np.isfinite(cost), cost, 0.0)
         np.fill_diagonal(finite, 0.0)
-        # csgraph treats 0 as "no edge" in dense input; a zero-length edge (coincident nodes)
-        # is kept by nudging it to the smallest positive float.
-        dense = np.where(np.isfinite(cost) & (finite == 0.0), np.finfo(float).tiny, finite)
-        np.fill_diagonal(dense, 0.0)
+        # csgraph reads 0 in a dense matrix as "no edge"; a zero-length edge (coincident
+        # nodes) is kept as a 1e-9 m edge and its cost mapped back to 0 below.
+        zero = np.isfinite(cost) & (finite == 0.0)
+        np.fill_diagonal(zero, False)
+        dense = np.where(zero, 1e-9, finite)
         dist, pred = shortest_path(dense, method="D", directed=False, return_predecessors=True)
-        dist[dist < 1e-300] = 0.0
+        dist[dist < 1e-6] = 0.0
         object.__setattr__(self, "leg_cost", dist)
         object.__setattr__(self, "_pred", pred)
 

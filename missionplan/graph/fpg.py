@@ -79,21 +79,17 @@ class FeasiblePathsGraph:
     _pred: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        from scipy.sparse import csr_array
         from scipy.sparse.csgraph import shortest_path
 
         n = self.n_uavs + self.n_targets
         cost = np.asarray(self.edge_cost, dtype=float)
         if cost.shape != (n, n):
             raise ValueError(f"edge_cost must be ({n}, {n}), got {cost.shape}")
-        finite = np.where(np.isfinite(cost), cost, 0.0)
-        np.fill_diagonal(finite, 0.0)
-        # csgraph reads 0 in a dense matrix as "no edge"; a zero-length edge (coincident
-        # nodes) is kept as a 1e-9 m edge and its cost mapped back to 0 below.
-        zero = np.isfinite(cost) & (finite == 0.0)
-        np.fill_diagonal(zero, False)
-        dense = np.where(zero, 1e-9, finite)
-        dist, pred = shortest_path(dense, method="D", directed=False, return_predecessors=True)
-        dist[dist < 1e-6] = 0.0
+        # Sparse input: explicit zeros stay edges (coincident nodes), inf means no edge.
+        rows, cols = np.nonzero(np.isfinite(cost) & ~np.eye(n, dtype=bool))
+        graph = csr_array((cost[rows, cols], (rows, cols)), shape=(n, n))
+        dist, pred = shortest_path(graph, method="D", directed=False, return_predecessors=True)
         object.__setattr__(self, "leg_cost", dist)
         object.__setattr__(self, "_pred", pred)
 

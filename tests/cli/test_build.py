@@ -1,0 +1,147 @@
+"""``missionplan build``: files, flags, exit codes, atomic output and byte-identical reruns."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+from click.testing import CliRunner
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "export"))
+from export_fixtures import make_file, make_plan  # noqa: E402
+
+from missionplan.cli import build as build_mod  # noqa: E402
+from missionplan.cli.main import cli  # noqa: E402
+from missionplan.errors import PlanningError, ScenarioError  # noqa: E402
+
+
+@pytest.fixture
+def calls(monkeypatch: pytest.MonkeyPatch) -> list[dict[str, Any]]:
+    """Replace loading and planning by the hand-made scenario/plan; record the plan calls."""
+    seen: list[dict[str, Any]] = []
+
+    def load(path: str):  # type: ignore[no-untyped-def]
+        if path.endswith("bad.yaml"):
+            raise ScenarioError("uavs[0].start: field required", file=path)
+        return make_file()
+
+    def plan(sf, seed, callbacks):  # type: ignore[no-untyped-def]
+        seen.append({"params": sf.params, "seed": seed})
+        if path_flag["unplannable"]:
+            raise PlanningError("target t3 cannot be reached by any UAV")
+        callbacks.on_stage_start("graph")
+        callbacks.on_stage_end("graph", 0.01)
+        return make_plan()
+
+    path_flag = {"unplannable": False}
+    monkeypatch.setattr(build_mod, "_load", load)
+    monkeypatch.setattr(build_mod, "_plan", plan)
+    seen.append(path_flag)  # type: ignore[arg-type]
+    return seen
+
+
+def _run(*args: str) -> Any:
+    return CliRunner().invoke(cli, list(args))
+
+
+def test_build_writes_every_file_and_a_table(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """Exit 0, all per-UAV files, summary and geojson, and one table row per UAV."""
+    out = tmp_path / "out"
+    r = _run("build", "s.yaml", "--out", str(out))
+    assert r.exit_code == 0, r.output
+    names = sorted(p.name for p in out.iterdir())
+    assert "u1.plan" in names and "u3.mission.json" in names and "plan.geojson" in names
+    assert "summary.json" in names and ".missionplan" in names
+    rows = [ln for ln in r.stdout.splitlines() if ln.startswith("u")]
+    assert [ln.split()[0] for ln in rows] == ["u1", "u2", "u3"]
+    assert rows[0].split()[1:3] == ["2", "2.19"]
+
+
+def test_same_seed_gives_byte_identical_folders(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """Two builds of the same scenario and seed produce the same bytes in every file."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    assert _run("build", "s.yaml", "--out", str(a), "-q").exit_code == 0
+    assert _run("build", "s.yaml", "--out", str(b), "-q").exit_code == 0
+    fa = {p.name: p.read_bytes() for p in a.iterdir()}
+    fb = {p.name: p.read_bytes() for p in b.iterdir()}
+    assert fa.keys() == fb.keys() and fa == fb
+
+
+def test_flags_override_the_file(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """--method, --no-refine, --seed and --firmware reach the planner and the files."""
+    out = tmp_path / "out"
+    r = _run(
+        "build",
+        "s.yaml",
+        "--out",
+        str(out),
+        "--method",
+        "pe",
+        "--no-refine",
+        "--seed",
+        "42",
+        "--firmware",
+        "px4",
+        "-q",
+    )
+    assert r.exit_code == 0, r.output
+    p = calls[1]
+    assert p["seed"] == 42 and p["params"].method == "pe" and p["params"].refine is False
+    doc = json.loads((out / "u1.mission.json").read_text())
+    assert doc["firmware"] == "px4" and doc["mission"][0]["command"] == 22
+    assert json.loads((out / "summary.json").read_text())["firmware"] == "px4"
+
+
+def test_json_prints_the_summary_with_timings(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """--json prints the summary plus stage timings on stdout; the file has no timings."""
+    out = tmp_path / "out"
+    r = _run("build", "s.yaml", "--out", str(out), "--json")
+    assert r.exit_code == 0, r.output
+    shown = json.loads(r.stdout)
+    assert set(shown["timings"]) >= {"export"}
+    on_disk = json.loads((out / "summary.json").read_text())
+    assert {k: v for k, v in shown.items() if k != "timings"} == on_disk
+
+
+def test_max_items_is_an_error_naming_the_uav(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """A mission over --max-items exits 2 with the UAV and count, and writes nothing."""
+    out = tmp_path / "out"
+    r = _run("build", "s.yaml", "--out", str(out), "--max-items", "5")
+    assert r.exit_code == 2
+    assert "UAV u1: mission has 8 items" in r.stderr and "Traceback" not in r.output
+    assert not out.exists()
+
+
+def test_exit_codes_for_bad_input_and_unplannable(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """A bad scenario exits 2, an unplannable one exits 1, each with one Error line."""
+    r = _run("build", "bad.yaml", "--out", str(tmp_path / "o"))
+    assert r.exit_code == 2 and r.stderr.strip().startswith("Error: bad.yaml")
+    assert len(r.stderr.strip().splitlines()) == 1
+    calls[0]["unplannable"] = True
+    r = _run("build", "s.yaml", "--out", str(tmp_path / "o"))
+    assert r.exit_code == 1 and "cannot be reached" in r.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_foreign_folder_needs_force(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """A non-empty folder missionplan did not make is refused (exit 2) unless --force."""
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine")
+    r = _run("build", "s.yaml", "--out", str(out))
+    assert r.exit_code == 2 and "--force" in r.stderr
+    assert len(calls) == 1, "refused before planning"
+    assert (out / "notes.txt").exists()
+    r = _run("build", "s.yaml", "--out", str(out), "--force", "-q")
+    assert r.exit_code == 0 and not (out / "notes.txt").exists()
+    r = _run("build", "s.yaml", "--out", str(out), "-q")
+    assert r.exit_code == 0, "our own folder is rebuilt without --force"
+
+
+def test_quiet_prints_nothing(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """--quiet leaves stdout and stderr empty on success."""
+    r = _run("build", "s.yaml", "--out", str(tmp_path / "o"), "--quiet")
+    assert r.exit_code == 0 and r.stdout == "" and r.stderr == ""

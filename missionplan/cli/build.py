@@ -15,6 +15,9 @@ Decisions:
   suppresses the table; stage timings are never written to a file (determinism).
 - The per-UAV table goes to stdout unless ``--quiet`` or ``--json``; stage progress goes to
   stderr on a terminal only.
+- Warnings from loading and planning (e.g. RTL ignoring threats, a relaxed threshold) are
+  printed as one ``Warning: ...`` line each on stderr, even with ``--quiet``: they are
+  about flight safety or plan quality, not progress.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import time
+import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -95,6 +99,11 @@ def run_build(
     return summary_document(result, sf, missions), timings
 
 
+def _unique(caught: list[warnings.WarningMessage]) -> list[str]:
+    """Warning texts, each once, in the order first raised."""
+    return list(dict.fromkeys(str(w.message) for w in caught))
+
+
 def _table(doc: dict[str, Any]) -> str:
     rows = [("UAV", "targets", "length km", "duration")]
     for u in doc["uavs"]:
@@ -162,17 +171,23 @@ def build(
       missionplan build scenario.yaml --out m --method pe --firmware px4 --json
     """
     progress = StageProgress(progress_enabled(quiet))
-    doc, timings = run_build(
-        scenario,
-        out,
-        method=method,
-        refine=False if no_refine else None,
-        seed=seed,
-        firmware=firmware,
-        force=force,
-        max_items=max_items,
-        progress=progress,
-    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            doc, timings = run_build(
+                scenario,
+                out,
+                method=method,
+                refine=False if no_refine else None,
+                seed=seed,
+                firmware=firmware,
+                force=force,
+                max_items=max_items,
+                progress=progress,
+            )
+        finally:
+            for w in _unique(caught):
+                click.echo(f"Warning: {w}", err=True)
     if as_json:
         shown = {**doc, "timings": {k: round(v, 6) for k, v in timings.items()}}
         click.echo(json.dumps(shown, indent=2, allow_nan=False))

@@ -145,3 +145,70 @@ def test_quiet_prints_nothing(calls: list, tmp_path: Path) -> None:  # type: ign
     """--quiet leaves stdout and stderr empty on success."""
     r = _run("build", "s.yaml", "--out", str(tmp_path / "o"), "--quiet")
     assert r.exit_code == 0 and r.stdout == "" and r.stderr == ""
+
+
+REAL_SCENARIO = """\
+version: 1
+name: e2e
+frame: local
+origin: {lat: 47.3977, lon: 8.5456, alt: 488}
+area: {min: [0, 0], max: [10000, 10000]}
+vehicle: {firmware: ardupilot, type: copter, altitude: 60, speed: 12}
+uavs:
+  - {id: alpha, start: [1200, 300], altitude: 80, speed: 15}
+  - {id: bravo, start: [8000, 500], type: plane, firmware: px4}
+targets:
+  - {id: t1, position: [5200, 8100], loiter: 10}
+  - {id: t2, position: [2000, 6000]}
+  - {id: t3, position: [7000, 3000]}
+threats:
+  - {id: sam1, position: [5000, 5000], radius: 800, weight: 2.0}
+  - {id: sam2, position: [3000, 2000]}
+planner: {method: two-stage, seed: 3}
+mission: {end: loiter}
+"""
+
+
+def test_end_to_end_with_the_real_loader_and_planner(tmp_path: Path) -> None:
+    """A real YAML file builds twice byte-identically; every .plan passes the rule checker."""
+    pytest.importorskip("missionplan.graph.build")
+    from plan_rules import check_plan_rules
+    from pymavlink import mavwp
+
+    src = tmp_path / "s.yaml"
+    src.write_text(REAL_SCENARIO)
+    a, b = tmp_path / "a", tmp_path / "b"
+    ra = _run("build", str(src), "--out", str(a), "-q")
+    assert ra.exit_code == 0, ra.output
+    assert _run("build", str(src), "--out", str(b), "-q").exit_code == 0
+    files = {p.name: p.read_bytes() for p in a.iterdir()}
+    assert files == {p.name: p.read_bytes() for p in b.iterdir()}
+    summary = json.loads(files["summary.json"])
+    assert [u["id"] for u in summary["uavs"]] == ["alpha", "bravo"]
+    assert sorted(t for u in summary["uavs"] for t in u["targets"]) == ["t1", "t2", "t3"]
+    for u in summary["uavs"]:
+        check_plan_rules(files[f"{u['id']}.plan"].decode())
+        doc = json.loads(files[f"{u['id']}.mission.json"])
+        assert len(doc["mission"]) == u["items"] and doc["sysid"] == u["sysid"]
+        wp = mavwp.MAVWPLoader()
+        n = wp.load(str(a / f"{u['id']}.waypoints"))
+        assert n == u["items"] + (1 if u["firmware"] == "px4" else 0)
+
+
+def test_warnings_are_one_line_each_even_when_quiet(
+    calls: list,  # type: ignore[type-arg]
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """A warning raised while loading is printed once as 'Warning: ...' on stderr."""
+    import warnings
+
+    def load(path: str):  # type: ignore[no-untyped-def]
+        warnings.warn("RTL flies straight home through threats", UserWarning, stacklevel=1)
+        warnings.warn("RTL flies straight home through threats", UserWarning, stacklevel=1)
+        return make_file()
+
+    monkeypatch.setattr(build_mod, "_load", load)
+    r = _run("build", "s.yaml", "--out", str(tmp_path / "o"), "-q")
+    assert r.exit_code == 0
+    assert r.stderr == "Warning: RTL flies straight home through threats\n"

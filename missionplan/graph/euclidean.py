@@ -26,7 +26,7 @@ from missionplan.graph.fpg import FeasiblePathsGraph, Thresholds
 
 __all__ = ["euclidean_fpg", "default_theta_e"]
 
-_THETA_E_FACTOR = 2.0
+_THETA_E_FACTOR = 3.0
 
 
 class _StraightEdges(Mapping[tuple[int, int], np.ndarray]):
@@ -57,7 +57,7 @@ class _StraightEdges(Mapping[tuple[int, int], np.ndarray]):
 
 
 def default_theta_e(node_xy: np.ndarray) -> float:
-    """θ_e default: twice the median distance from a node to its nearest distinct node."""
+    """θ_e default: 3 × the median distance from a node to its nearest distinct node."""
     xy = np.unique(np.asarray(node_xy, dtype=float).reshape(-1, 2), axis=0)
     if len(xy) < 2:
         return 1.0

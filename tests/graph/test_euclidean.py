@@ -29,11 +29,11 @@ def test_edge_paths_are_the_two_end_points_and_risk_is_zero() -> None:
 
 
 def test_default_theta_e_is_twice_median_nearest_neighbour_distance() -> None:
-    """θ_e defaults to 2 × the median nearest-distinct-neighbour distance."""
+    """θ_e defaults to 3 × the median nearest-distinct-neighbour distance."""
     xy = np.array([(0, 0), (0, 0), (1, 0), (3, 0), (7, 0)], dtype=float)
     # distinct points 0, 1, 3, 7: nearest distances 1, 1, 2, 4 -> median 1.5
-    assert default_theta_e(xy) == pytest.approx(3.0)
-    assert euclidean_fpg(xy[:2], xy[2:]).thresholds.theta_e == pytest.approx(3.0)
+    assert default_theta_e(xy) == pytest.approx(4.5)
+    assert euclidean_fpg(xy[:2], xy[2:]).thresholds.theta_e == pytest.approx(4.5)
 
 
 def test_theta_e_override_and_validation() -> None:

@@ -20,7 +20,7 @@ from missionplan.scenario.params import PlannerParams
 
 __all__ = [
     "assign",
-    "METHODS",
+    "ASSIGNERS",
     "Routes",
     "route_length",
     "route_lengths",
@@ -30,7 +30,7 @@ __all__ = [
     "two_stage",
 ]
 
-METHODS: dict[str, Callable[[FeasiblePathsGraph, PlannerParams], Routes]] = {
+ASSIGNERS: dict[str, Callable[[FeasiblePathsGraph, PlannerParams], Routes]] = {
     "te": target_equalization,
     "pe": path_equalization,
     "two-stage": two_stage,
@@ -52,4 +52,4 @@ def assign(fpg: FeasiblePathsGraph, params: PlannerParams) -> Routes:
     missionplan.errors.PlanningError
         If some target cannot be reached by any UAV.
     """
-    return METHODS[params.method](fpg, params)
+    return ASSIGNERS[params.method](fpg, params)

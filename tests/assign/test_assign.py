@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from missionplan.assign import METHODS, assign
+from missionplan.assign import ASSIGNERS, assign
 from missionplan.errors import PlanningError
 from missionplan.graph.euclidean import euclidean_fpg
 from missionplan.scenario.params import PlannerParams
@@ -15,7 +15,7 @@ from missionplan.scenario.params import PlannerParams
 
 @settings(max_examples=60, deadline=None)
 @given(
-    method=st.sampled_from(sorted(METHODS)),
+    method=st.sampled_from(sorted(ASSIGNERS)),
     n_uavs=st.integers(1, 6),
     n_targets=st.integers(0, 25),
     seed=st.integers(0, 2**32 - 1),
@@ -33,7 +33,7 @@ def test_every_target_assigned_exactly_once(
     assert all(isinstance(t, int) for r in out for t in r)
 
 
-@pytest.mark.parametrize("method", sorted(METHODS))
+@pytest.mark.parametrize("method", sorted(ASSIGNERS))
 def test_more_uavs_than_targets(method: str) -> None:
     """With 2 targets and 5 UAVs, at most one target per UAV, both assigned."""
     fpg = euclidean_fpg([(i * 10.0, 0.0) for i in range(5)], [(0, 1), (40, 1)])
@@ -42,21 +42,21 @@ def test_more_uavs_than_targets(method: str) -> None:
     assert out[0] == (0,) and out[4] == (1,)
 
 
-@pytest.mark.parametrize("method", sorted(METHODS))
+@pytest.mark.parametrize("method", sorted(ASSIGNERS))
 def test_one_uav_gets_nearest_neighbour_tour(method: str) -> None:
     """A single UAV visits all targets in nearest-neighbour order."""
     fpg = euclidean_fpg([(0, 0)], [(3, 0), (1, 0), (2, 0)])
     assert assign(fpg, PlannerParams(method=method)) == ((1, 2, 0),)
 
 
-@pytest.mark.parametrize("method", sorted(METHODS))
+@pytest.mark.parametrize("method", sorted(ASSIGNERS))
 def test_zero_targets(method: str) -> None:
     """No targets gives one empty route per UAV."""
     fpg = euclidean_fpg([(0, 0), (1, 1)], np.empty((0, 2)))
     assert assign(fpg, PlannerParams(method=method)) == ((), ())
 
 
-@pytest.mark.parametrize("method", sorted(METHODS))
+@pytest.mark.parametrize("method", sorted(ASSIGNERS))
 def test_unreachable_target_raises_naming_it(method: str, fpg_from_cost) -> None:
     """A target in no UAV's FPG component raises PlanningError naming its index."""
     inf = np.inf
@@ -72,7 +72,7 @@ def test_targets_but_no_uav_raises() -> None:
         assign(fpg, PlannerParams())
 
 
-@pytest.mark.parametrize("method", sorted(METHODS))
+@pytest.mark.parametrize("method", sorted(ASSIGNERS))
 def test_deterministic(method: str) -> None:
     """Assignment is a pure function of its inputs."""
     rng = np.random.default_rng(9)

@@ -39,6 +39,16 @@ _MISSING_FIX = {
     "min": "give both corners, min: (south-west) and max: (north-east)",
     "max": "give both corners, min: (south-west) and max: (north-east)",
 }
+_MAPPING_EXAMPLE = {
+    "OriginEntry": "origin: {lat: 47.3977, lon: 8.5456, alt: 488}",
+    "AreaEntry": "area: {min: <south-west corner>, max: <north-east corner>}",
+    "VehicleEntry": "vehicle: {firmware: ardupilot, type: copter, altitude: 60, speed: 12}",
+    "UAVEntry": "each UAV as {id: u1, start: <point>, ...}",
+    "TargetEntry": "each target as {id: t1, position: <point>, ...}",
+    "ThreatEntry": "each threat as {id: d1, position: <point>, radius: .., weight: ..}",
+    "PlannerEntry": "planner: {method: two-stage, seed: 0, ...}",
+    "MissionEntry": "mission: {end: loiter}",
+}
 _TYPE_WORDS = {
     "float_type": "a number",
     "int_type": "a whole number",
@@ -149,6 +159,11 @@ def _message(err: ErrorDetails, model: type[BaseModel], frame: str) -> tuple[str
         listing = f"allowed keys: {', '.join(allowed)}" if allowed else "remove it"
         fix = f"did you mean '{guess}'? ({listing})" if guess else listing
         return f"unknown {where} '{last}'", fix
+    if kind == "invalid_key":
+        return (
+            f"key {value!r} is not a name (YAML read it as {describe_value(value).split()[0]})",
+            "write keys as names, e.g. speed:",
+        )
     if kind == "missing":
         fix = _MISSING_FIX.get(str(last))
         if last in ("start", "position"):
@@ -204,11 +219,16 @@ def _message(err: ErrorDetails, model: type[BaseModel], frame: str) -> tuple[str
         return "must not be empty", "give it a name, or leave the key out"
     if kind in _TYPE_WORDS:
         want = _TYPE_WORDS[kind]
-        if kind in ("model_type", "model_attributes_type") and ctx.get("class_name") == "GeoPoint":
+        cls = str(ctx.get("class_name", ""))
+        if kind in ("model_type", "model_attributes_type") and cls == "GeoPoint":
             return (
                 f"expected {{lat, lon}} (frame is geodetic), got {describe_value(value)}",
                 _POINT_HINT["geodetic"],
             )
+        if kind in ("model_type", "model_attributes_type"):
+            example = next((v for k, v in _MAPPING_EXAMPLE.items() if cls.startswith(k)), None)
+            if example:
+                return f"expected a mapping, got {describe_value(value)}", f"write {example}"
         if kind in ("tuple_type", "list_type") and last in ("start", "position", "min", "max"):
             return (
                 f"expected [x, y] (frame is local), got {describe_value(value)}",
@@ -240,7 +260,7 @@ def scenario_error(
         n = len(errors) - 1
         problem += f" (and {n} more problem{'s' if n > 1 else ''})"
     mark = _mark(first, doc)
-    loc = first["loc"]
+    loc = first["loc"][:-1] if first["type"] == "invalid_key" else first["loc"]
     return LocatedScenarioError(
         problem,
         file=doc.path,
@@ -255,4 +275,6 @@ def _mark(err: ErrorDetails, doc: YamlDocument) -> tuple[int, int] | None:
     loc = [p for p in err["loc"] if isinstance(p, str | int)]
     if err["type"] == "extra_forbidden":
         return doc.key_mark(loc)
+    if err["type"] == "invalid_key" and loc:
+        return doc.key_mark([*loc[:-1], str(loc[-1])])
     return doc.mark(loc)

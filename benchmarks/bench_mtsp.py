@@ -97,6 +97,7 @@ def main() -> None:
     )
     print(head)
     print("-" * len(head))
+    gaps: dict[tuple[str, bool], list[float]] = {}
     for name in args.instances:
         xy = read_tsplib(DATA / f"{name}.tsp")
         for m in args.m:
@@ -118,6 +119,8 @@ def main() -> None:
                 refined, stats = refine(fpg, routes, params, np.random.default_rng(args.seed))
                 t_ref = time.perf_counter() - t0
                 after = float(route_lengths(fpg, refined, True).max())
+                gaps.setdefault((method, False), []).append(100 * (before / bks - 1))
+                gaps.setdefault((method, True), []).append(100 * (after / bks - 1))
                 print(
                     f"{name:<9} {len(xy):>5} {m:>3} {method:<9} {bks:>10.2f} {before:>10.2f} "
                     f"{100 * (before / bks - 1):>7.1f} {after:>10.2f} "
@@ -125,6 +128,11 @@ def main() -> None:
                     f"{stats['accepted']:>4}/{stats['iterations']:<4}",
                     flush=True,
                 )
+
+    print("-" * len(head))
+    for (method, refined), values in gaps.items():
+        label = f"{method} + refinement" if refined else method
+        print(f"# mean gap {label:<24} {np.mean(values):6.1f} %  over {len(values)} runs")
 
 
 if __name__ == "__main__":

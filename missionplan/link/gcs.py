@@ -1,0 +1,191 @@
+"""GCS-side driver: a pymavlink ``mavutil`` connection feeding the pure mission machines.
+
+``mavutil.mavlink_connection(CONN, source_system=255, source_component=190)`` owns the
+transport (``udpout:``, ``udpin:``, ``tcp:``, serial: what makes this work against SITL and
+real links); bytes go through :class:`~missionplan.link.codec.Codec` (garbage tolerance,
+signing) into :class:`MissionUploader` / :class:`MissionDownloader`, re-armed on their
+``deadline()``, the way aioquic's ``transmit()`` does. The GCS sends its own HEARTBEAT at
+1 Hz (MAV_TYPE_GCS) so ``udpin``-style vehicles, and the mock, learn its address.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import select
+import time
+from collections.abc import Callable
+from typing import Any
+
+from pymavlink import mavutil  # MAVLINK20 set in missionplan.link
+
+from missionplan.errors import LinkError
+from missionplan.link.codec import Codec, Decoded, mavlink2
+from missionplan.link.mission_protocol import (
+    DownloadComplete,
+    DownloadFailed,
+    MissionDownloader,
+    MissionUploader,
+    Peer,
+    Timeouts,
+    UploadComplete,
+    UploadFailed,
+)
+from missionplan.missions.items import MissionItem
+
+__all__ = ["GcsLink", "FIRMWARE_BY_AUTOPILOT", "ProgressFn", "TransferError"]
+
+FIRMWARE_BY_AUTOPILOT: dict[int, str] = {3: "ardupilot", 12: "px4"}
+ProgressFn = Callable[[str, int, int], None]
+
+
+class TransferError(LinkError):
+    """An upload or download failed; ``result`` is the MAV_MISSION_RESULT if any."""
+
+    def __init__(self, message: str, result: int | None = None) -> None:
+        super().__init__(message)
+        self.result = result
+
+
+class GcsLink:
+    """One connection to one vehicle (``sysid``), sysid 255 / compid 190 by default."""
+
+    def __init__(
+        self,
+        conn: str,
+        sysid: int,
+        *,
+        signing_key: bytes | None = None,
+        timeouts: Timeouts | None = None,
+        source_system: int = 255,
+        source_component: int = 190,
+    ) -> None:
+        self.conn_str = conn
+        self.sysid = sysid
+        self.timeouts = timeouts or Timeouts()
+        try:
+            self.conn = mavutil.mavlink_connection(
+                conn, source_system=source_system, source_component=source_component
+            )
+        except Exception as exc:
+            raise LinkError(f"cannot open link {conn!r}: {exc}") from exc
+        datagrams = type(self.conn).__name__ == "mavudp"
+        self.codec = Codec(
+            source_system, source_component, signing_key=signing_key, datagrams=datagrams
+        )
+        self.vehicle: Peer | None = None
+        self.firmware: str | None = None
+        self.autopilot: int | None = None
+        self._next_beat = 0.0
+
+    # ------------------------------------------------------------------ I/O
+    def _send(self, msg: Any, peer: Peer | None) -> None:
+        self.conn.write(self.codec.encode(msg, peer))
+
+    def _heartbeat(self, now: float) -> None:
+        if now >= self._next_beat:
+            self._next_beat = now + 1.0
+            hb = mavlink2.MAVLink_heartbeat_message(
+                mavlink2.MAV_TYPE_GCS, mavlink2.MAV_AUTOPILOT_INVALID, 0, 0, 0, 3
+            )
+            self._send(hb, None)
+
+    def _pump(self, timeout: float) -> list[Decoded]:
+        """Wait up to ``timeout`` s for data; return the decoded messages from our vehicle."""
+        fd = getattr(self.conn, "fd", None)
+        if fd is not None:
+            with contextlib.suppress(OSError, ValueError):
+                select.select([fd], [], [], max(0.0, timeout))
+        else:  # pragma: no cover - connections without a selectable fd
+            time.sleep(min(timeout, 0.01))
+        out: list[Decoded] = []
+        while True:
+            try:
+                data = self.conn.recv()
+            except OSError:
+                data = b""
+            if not data:
+                return out
+            if isinstance(data, str):
+                data = data.encode("latin-1")
+            out.extend(d for d in self.codec.decode(bytes(data)) if d.peer.sysid == self.sysid)
+
+    # ------------------------------------------------------------------ API
+    def wait_heartbeat(self, timeout: float = 10.0) -> str:
+        """Wait for the vehicle's HEARTBEAT; returns its firmware (``"ardupilot"``/``"px4"``/``"generic"``)."""
+        end = time.monotonic() + timeout
+        while True:
+            now = time.monotonic()
+            if now >= end:
+                raise LinkError(
+                    f"no heartbeat from sysid {self.sysid} on {self.conn_str} within {timeout:g} s"
+                )
+            self._heartbeat(now)
+            for d in self._pump(min(end - now, self._next_beat - now, 0.2)):
+                m = d.raw
+                if m.get_type() == "HEARTBEAT" and int(m.type) != mavlink2.MAV_TYPE_GCS:
+                    self.vehicle = Peer(d.peer.sysid, d.peer.compid, 2)
+                    self.autopilot = int(m.autopilot)
+                    self.firmware = FIRMWARE_BY_AUTOPILOT.get(self.autopilot, "generic")
+                    return self.firmware
+
+    def _run(
+        self, machine: Any, done: tuple[type, ...], progress: ProgressFn | None, stage: str
+    ) -> Any:
+        while True:
+            now = time.monotonic()
+            for o in machine.pop_outgoing():
+                self._send(o.msg, o.peer)
+            for ev in machine.pop_events():
+                if isinstance(ev, done):
+                    return ev
+            if progress is not None:
+                progress(stage, *machine.progress)
+            self._heartbeat(now)
+            dl = machine.deadline()
+            wait = min((dl - now) if dl is not None else 0.2, self._next_beat - now, 0.2)
+            for d in self._pump(wait):
+                machine.receive(d.msg, d.peer, time.monotonic())
+            machine.on_timer(time.monotonic())
+
+    def _need_vehicle(self) -> Peer:
+        if self.vehicle is None:
+            raise LinkError("call wait_heartbeat() first")
+        return self.vehicle
+
+    def upload(
+        self,
+        items: tuple[MissionItem, ...],
+        mission_type: int,
+        progress: ProgressFn | None = None,
+    ) -> int:
+        """Upload ``items`` (empty = clear) of ``mission_type``; returns the count.
+
+        Raises :class:`TransferError` (with the MAV_MISSION_RESULT) on failure.
+        """
+        m = MissionUploader(self._need_vehicle(), self.timeouts)
+        m.start_upload_of_type(tuple(items), mission_type, time.monotonic())
+        ev = self._run(m, (UploadComplete, UploadFailed), progress, "upload")
+        if isinstance(ev, UploadFailed):
+            raise TransferError(ev.reason, ev.result)
+        return ev.count
+
+    def download(
+        self, mission_type: int, progress: ProgressFn | None = None
+    ) -> tuple[MissionItem, ...]:
+        """Download the vehicle's list of ``mission_type``."""
+        m = MissionDownloader(self._need_vehicle(), self.timeouts)
+        m.start_download(mission_type, time.monotonic())
+        ev = self._run(m, (DownloadComplete, DownloadFailed), progress, "download")
+        if isinstance(ev, DownloadFailed):
+            raise TransferError(ev.reason, ev.result)
+        return ev.items
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self.conn.close()
+
+    def __enter__(self) -> GcsLink:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -9,8 +9,9 @@ Acceptance (decisions): the FPG is accepted when every target has at least
 φ_eff = min(φ, N_U + N_T − 1) FPG edges and lies in an FPG component holding a UAV start.
 Each round that fails relaxes (see :mod:`missionplan.graph.thresholds`) θ_r for targets the
 REG itself cuts off or starves (their REG component holds no UAV or fewer than φ_eff other
-anchors), and θ_d, θ_t, θ_p for the others (θ_r instead when all of those are fixed or
-capped). After ``params.max_relaxations`` relaxations, or when nothing can relax:
+anchors), and θ_d, θ_t, θ_p for the others (θ_r too when θ_p is fixed or capped while
+a candidate pair still lacks a short enough REG path; never when only θ_d / θ_t could
+help). After ``params.max_relaxations`` relaxations, or when nothing can relax:
 
 * a target in no FPG component with a UAV raises :class:`~missionplan.errors.PlanningError`
   naming it and why (the keep-out circles that wall it in, the risk threshold, or the
@@ -124,6 +125,7 @@ class _Round:
     degree: np.ndarray  # (N_T,)
     reg_limited: np.ndarray  # (N_T,) failing because of the REG itself
     failing: np.ndarray  # (N_T,)
+    open_pairs: np.ndarray  # (N_T,) has a candidate pair that is not (yet) an FPG edge
     path_cap: float  # θ_p beyond which relaxing it changes nothing (inf: unknown, relax)
 
 
@@ -177,6 +179,7 @@ def _evaluate(
         degree=degree,
         reg_limited=reg_limited,
         failing=failing,
+        open_pairs=(cand & ~adj)[n_u:].any(axis=1),
         path_cap=np.inf if longer else th.theta_p,
     )
 
@@ -191,7 +194,8 @@ def _relax(
     th = rnd.thresholds
     new: dict[str, float] = {}
     want_risk = bool(rnd.reg_limited.any())
-    if (rnd.failing & ~rnd.reg_limited).any():
+    dist_fail = rnd.failing & ~rnd.reg_limited
+    if dist_fail.any():
         for name, cap in (
             ("theta_d", caps["theta_d"]),
             ("theta_t", caps["theta_t"]),
@@ -201,7 +205,11 @@ def _relax(
                 v = relax_distance(getattr(th, name), cap)
                 if v is not None:
                     new[name] = v
-        want_risk = want_risk or not new
+        # Candidate pairs that are no FPG edge yet need shorter (or any) REG paths: a
+        # larger θ_r can give them when θ_p cannot grow. Without such pairs only θ_d / θ_t
+        # help, and raising θ_r would add risk for nothing.
+        if "theta_p" not in new and (dist_fail & rnd.open_pairs).any():
+            want_risk = True
     if want_risk and "theta_r" not in fixed:
         v = relax_risk(th.theta_r, ladder)
         if v is not None:

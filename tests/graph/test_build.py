@@ -280,3 +280,20 @@ def test_no_reg_edge_enters_a_keepout(seed: int, radius: float) -> None:
     for t in threats:
         d = segment_point_distance(a[clear], b[clear], np.broadcast_to(t.position, a[clear].shape))
         assert np.all(d >= t.radius)
+
+
+def test_thin_target_warns_and_keeps_theta_r() -> None:
+    """Targets short of φ only because θ_d/θ_t are fixed warn, and θ_r is not raised."""
+    sc = _small((Threat("d", (500.0, 400.0)),))
+    base = build_fpg(sc, PlannerParams(theta_d=1000.0, theta_t=10.0, phi=1))
+    with pytest.warns(ThresholdRelaxedWarning, match="fewer than φ = 3 FPG edges.*t1"):
+        f = build_fpg(sc, PlannerParams(theta_d=1000.0, theta_t=10.0))
+    assert f.thresholds.theta_r == base.thresholds.theta_r
+    assert np.isfinite(f.leg_cost[:2, 2:]).any(axis=0).all()
+
+
+def test_max_relaxations_bounds_the_iteration(paper) -> None:
+    """The iteration stops after max_relaxations even when φ is not met yet."""
+    with pytest.warns(ThresholdRelaxedWarning):
+        f = build_fpg(paper, PlannerParams(phi=30, theta_t=900.0, max_relaxations=1))
+    assert f.thresholds.relaxations == 1

@@ -18,7 +18,7 @@ from missionplan.errors import MissionplanError
 __all__ = ["cli", "main"]
 
 # Each module defines click commands and registers them with ``register(cli)``.
-_COMMAND_MODULES: tuple[str, ...] = ("validate", "plot", "bench", "build")
+_COMMAND_MODULES: tuple[str, ...] = ("validate", "plot", "bench", "build", "link")
 
 
 class _Group(click.Group):

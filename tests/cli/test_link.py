@@ -1,0 +1,128 @@
+"""The mock / upload / download commands, against in-process mock vehicles on 127.0.0.1."""
+
+from __future__ import annotations
+
+import json
+
+from click.testing import CliRunner
+
+from missionplan.cli.main import cli
+from missionplan.link.fixtures import make_fence, make_mission, write_outdir
+
+
+def run(*args):
+    return CliRunner().invoke(cli, list(args))
+
+
+def outdir(tmp_path, fws=("ardupilot", "px4")):
+    rows = [
+        (f"u{k}", k + 1, fw, make_mission(4, fw), make_fence(), ()) for k, fw in enumerate(fws)
+    ]
+    return write_outdir(tmp_path / "out", rows)
+
+
+def test_upload_prints_table_and_verifies(mock_fleet, tmp_path):
+    """upload with --link per UAV exits 0 and prints one verified row per UAV."""
+    out = outdir(tmp_path)
+    fleet = mock_fleet(2, firmware=["ardupilot", "px4"])
+    r = run("upload", str(out), "--link", f"u0={fleet.links[0]}", "--link", f"u1={fleet.links[1]}")
+    assert r.exit_code == 0, r.output
+    lines = r.output.splitlines()
+    assert lines[0].split() == ["UAV", "link", "items", "time", "verified"]
+    assert [ln.split()[0] for ln in lines[1:]] == ["u0", "u1"]
+    assert all(ln.split()[-1] == "yes" for ln in lines[1:])
+    assert len(fleet.vehicle(2).fence) == 4
+
+
+def test_upload_failure_names_each_uav(mock_fleet, tmp_path):
+    """A UAV without a vehicle makes upload exit 1 with its id and reason."""
+    out = outdir(tmp_path)
+    fleet = mock_fleet(1)
+    r = run(
+        "upload",
+        str(out),
+        "--link",
+        f"u0={fleet.links[0]}",
+        "--link",
+        "u1=udpout:127.0.0.1:9",
+        "--timeout",
+        "0.5",
+        "--quiet",
+    )
+    assert r.exit_code == 1
+    assert "u1: no heartbeat" in r.output and "u0:" not in r.output
+
+
+def test_upload_bad_link_option_and_unknown_uav(tmp_path):
+    """Malformed --link is a usage error; a --link for an unknown UAV is bad input (2)."""
+    out = outdir(tmp_path)
+    assert run("upload", str(out), "--link", "nonsense").exit_code == 2
+    r = run("upload", str(out), "--link", "zz=udpout:127.0.0.1:9")
+    assert r.exit_code == 2 and "zz" in r.output
+
+
+def test_download_json_and_waypoints(mock_fleet, tmp_path):
+    """download writes a mission.json-like file and a WPL 110 file (tabs, 12 fields, no nan)."""
+    fleet = mock_fleet(1, firmware="ardupilot")
+    out = outdir(tmp_path, ("ardupilot",))
+    assert run("upload", str(out), "--link", f"u0={fleet.links[0]}", "-q").exit_code == 0
+    j, w = tmp_path / "m.json", tmp_path / "m.waypoints"
+    assert (
+        run("download", "--link", fleet.links[0], "--sysid", "1", "--out", str(j)).exit_code == 0
+    )
+    doc = json.loads(j.read_text())
+    assert doc["format"] == "missionplan.mission" and len(doc["mission"]) == len(
+        fleet.vehicle(1).mission
+    )
+    r = run("download", "--link", fleet.links[0], "--sysid", "1", "--out", str(w))
+    assert r.exit_code == 0
+    text = w.read_text()
+    lines = text.split("\n")
+    assert lines[0] == "QGC WPL 110" and "\r" not in text and "nan" not in text
+    assert all(len(ln.split("\t")) == 12 for ln in lines[1:-1])
+    p = tmp_path / "f.plan"
+    assert (
+        run(
+            "download",
+            "--link",
+            fleet.links[0],
+            "--sysid",
+            "1",
+            "--type",
+            "fence",
+            "--out",
+            str(p),
+        ).exit_code
+        == 0
+    )
+    plan = json.loads(p.read_text())
+    assert (
+        plan["geoFence"]["version"] == 2 and len(plan["geoFence"]["polygons"][0]["polygon"]) == 4
+    )
+
+
+def test_mock_command_runs_for_duration_and_saves(tmp_path):
+    """mock --port 0 --duration runs, reports its ports and stops by itself."""
+    r = run(
+        "mock",
+        "--vehicles",
+        "2",
+        "--port",
+        "0",
+        "--duration",
+        "0.3",
+        "--firmware",
+        "px4",
+        "--log",
+        str(tmp_path / "log.jsonl"),
+    )
+    assert r.exit_code == 0, r.output
+    assert "2 px4 vehicle(s)" in r.output
+    events = [json.loads(x)["event"] for x in (tmp_path / "log.jsonl").read_text().splitlines()]
+    assert events.count("start") == 2 and events.count("stop") == 2
+
+
+def test_mock_rejects_bad_signing_key():
+    """A signing key that is not 32 bytes is a usage error."""
+    r = run("mock", "--port", "0", "--duration", "0", "--signing-key", "abcd")
+    assert r.exit_code == 2 and "32 bytes" in r.output

@@ -160,11 +160,26 @@ def _fmt(v: float) -> str:
     return "—" if math.isnan(v) else f"{v * 1000:.1f}"
 
 
-def scale_table(points: Sequence[ScalePoint]) -> str:
-    """Markdown: per sweep a table of ms per stage and a fitted log-log slope per stage.
+def _slope_row(name: str, pts: Sequence[ScalePoint], sizes: Sequence[int]) -> str:
+    ref = nlogn_slope(sizes) if len(pts) > 1 else math.nan
+    cells = []
+    for s in SCALE_STAGES:
+        b = loglog_slope(sizes, [p.seconds[s] for p in pts])
+        text = "—" if math.isnan(b) else f"{b:.2f}"
+        if not math.isnan(b) and not math.isnan(ref) and b > ref + FASTER_MARGIN:
+            text = f"**{text}** (> n log n)"
+        cells.append(text)
+    tail = "—" if math.isnan(ref) else f"{ref:.2f}"
+    return f"| {name} | | | " + " | ".join(cells) + f" | n log n: {tail} |"
 
-    A slope is marked **bold** (and "> n log n") when it exceeds n log n's own slope over
-    that sweep's range by more than :data:`FASTER_MARGIN`.
+
+def scale_table(points: Sequence[ScalePoint]) -> str:
+    """Markdown: per sweep a table of ms per stage and fitted log-log slopes per stage.
+
+    Two slope rows: ``slope`` fits every point of the sweep; ``last step`` is the slope
+    between its two largest sizes, where super-linear growth shows first (a fit over the
+    whole range averages it away). A slope is marked **bold** (and "> n log n") when it
+    exceeds n log n's own slope over the same sizes by more than :data:`FASTER_MARGIN`.
     """
     parts: list[str] = []
     for vary in dict.fromkeys(p.vary for p in points):
@@ -186,21 +201,10 @@ def scale_table(points: Sequence[ScalePoint]) -> str:
             ]
             lines.append("| " + " | ".join(cells) + " |")
         ok = [p for p in pts if p.status == "ok"]
-        ref = nlogn_slope([p.size for p in ok]) if len(ok) > 1 else math.nan
-        slopes = []
-        for s in SCALE_STAGES:
-            b = loglog_slope([p.size for p in ok], [p.seconds[s] for p in ok])
-            text = "—" if math.isnan(b) else f"{b:.2f}"
-            if not math.isnan(b) and not math.isnan(ref) and b > ref + FASTER_MARGIN:
-                text = f"**{text}** (> n log n)"
-            slopes.append(text)
-        lines.append(
-            "| slope | | | "
-            + " | ".join(slopes)
-            + " | n log n: "
-            + ("—" if math.isnan(ref) else f"{ref:.2f}")
-            + " |"
-        )
+        sizes = [p.size for p in ok]
+        lines.append(_slope_row("slope", ok, sizes))
+        if len(ok) > 2:
+            lines.append(_slope_row("last step", ok[-2:], sizes[-2:]))
         parts.append("\n".join(lines))
     return "\n\n".join(parts) + "\n"
 

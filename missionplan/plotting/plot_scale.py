@@ -7,6 +7,7 @@ from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.ticker import NullFormatter
 
 from missionplan.bench.fit import loglog_slope
 from missionplan.bench.scale import SCALE_STAGES, ScalePoint
@@ -56,6 +57,8 @@ def plot_scale(points: Sequence[ScalePoint], vary: str, ax: Axes | None = None) 
         f"{k}={getattr(base, k)}" for k in ("threats", "targets", "uavs") if k != vary
     )
     ax.set_xlabel(f"{vary} ({others})")
+    ax.set_xticks(n, [str(int(v)) for v in n])
+    ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_ylabel("seconds")
     ax.grid(True, which="both", alpha=0.25)
     ax.legend(fontsize=7, frameon=False)

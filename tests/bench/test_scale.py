@@ -47,3 +47,22 @@ def test_a_failing_point_is_recorded(monkeypatch) -> None:
     assert pts[0].error == "RuntimeError: too big"
     assert all(math.isnan(v) for v in pts[0].seconds.values())
     assert "error: RuntimeError: too big" in scale.scale_table(pts)
+
+
+def test_quadratic_stage_is_flagged_faster_than_nlogn() -> None:
+    """A stage whose time grows as n² gets a bold slope near 2 in both slope rows."""
+    from missionplan.bench.scale import ScalePoint, scale_table
+
+    pts = [
+        ScalePoint(
+            "uavs",
+            10,
+            10,
+            n,
+            {s: (1e-6 * n**2 if s == "assignment" else 1e-3) for s in SCALE_STAGES},
+        )
+        for n in (2, 4, 8, 16)
+    ]
+    text = scale_table(pts)
+    assert text.count("**2.00** (> n log n)") == 2
+    assert "| last step |" in text and "0.00" in text

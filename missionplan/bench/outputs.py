@@ -57,7 +57,9 @@ def write_paper_outputs(
     write_runs_csv(records, paths[0])
     paths[1].write_text((header + "\n\n" if header else "") + paper_tables(records), "utf-8")
     dist = records[0].distances if records else "euclidean"
-    note = f"8 UAVs, 40 threats, 40 km square; distances: {dist}"
+    used = "threats unused" if dist == "euclidean" else "Voronoi/REG paths around threats"
+    n_seeds = len({r.seed for r in records})
+    note = f"8 UAVs, 40 threats, 40 km square, {n_seeds} seeds; {dist} distances ({used})"
     max_cells = aggregate(records, lambda r: r.max_km)
     gain_cells = aggregate_improvement(records)
     gap_cells = aggregate(records, lambda r: r.max_minus_mean_km)
@@ -69,7 +71,7 @@ def write_paper_outputs(
             list(SERIES),
             ax=ax,
             ylabel="max path length max λ_i (km)",
-            title=f"Maximum path length (cf. Fig. 1.2) — {note}",
+            title=f"Maximum path length (cf. Fig. 1.2)\n{note}",
         ),
         dpi,
     )
@@ -80,7 +82,7 @@ def write_paper_outputs(
             methods,
             ax=ax,
             ylabel="max λ_i without − with refinement (km)",
-            title=f"Improvement from refinement (cf. Fig. 1.3) — {note}",
+            title=f"Improvement from refinement (cf. Fig. 1.3)\n{note}",
         ),
         dpi,
     )
@@ -91,7 +93,7 @@ def write_paper_outputs(
             list(SERIES),
             ax=ax,
             ylabel="max λ_i − mean λ_i (km)",
-            title=f"Max minus mean path length (cf. Fig. 1.4) — {note}",
+            title=f"Max minus mean path length (cf. Fig. 1.4)\n{note}",
         ),
         dpi,
     )

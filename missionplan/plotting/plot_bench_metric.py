@@ -63,5 +63,8 @@ def plot_bench_metric(
         ax.set_title(title, fontsize=10)
     ax.grid(True, alpha=0.3)
     if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=8, frameon=False)
+        # Below the axes, in columns: inside, it would hide points of some series.
+        ax.legend(
+            fontsize=8, frameon=False, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3
+        )
     return ax

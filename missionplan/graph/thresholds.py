@@ -21,8 +21,9 @@ scale-free (derived from the scenario, never a constant in metres):
 * θ_d, θ_t and θ_p relax by ``DISTANCE_FACTOR`` (× 1.5), each capped where relaxing further
   changes nothing (the largest UAV-target / target-target distance, the longest finite REG
   path between anchors).
-* θ_e (used by refinement, never relaxed) is the median over targets of the distance to
-  the nearest other target (with one target: the median distance to the UAV starts).
+* θ_e (used by refinement, never relaxed) follows the project-wide rule of
+  :func:`missionplan.graph.euclidean.default_theta_e`: 3 × the median nearest-distinct-node
+  distance over UAV starts and targets.
 
 A threshold given in :class:`~missionplan.scenario.params.PlannerParams` is fixed: used as
 is and never relaxed. Non-positive derived values (coincident points) are floored at
@@ -34,6 +35,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from missionplan.graph.euclidean import default_theta_e as euclidean_default_theta_e
 from missionplan.graph.fpg import Thresholds
 from missionplan.scenario.params import PlannerParams
 
@@ -77,16 +79,13 @@ def _kth_nearest(xy: np.ndarray, query: np.ndarray, k: int, skip_self: bool) -> 
     return np.asarray(d, dtype=float).reshape(-1)
 
 
-def default_theta_e(uav_xy: np.ndarray, target_xy: np.ndarray, diagonal: float) -> float:
-    """θ_e: median nearest-other-target distance (see module docstring)."""
-    n_t = len(target_xy)
-    if n_t >= 2:
-        v = float(np.median(_kth_nearest(target_xy, target_xy, 1, skip_self=True)))
-    elif n_t == 1:
-        v = float(np.median(np.hypot(*(uav_xy - target_xy[0]).T)))
-    else:
-        v = 0.0
-    return v if v > 0.0 else 0.01 * diagonal
+def default_theta_e(uav_xy: np.ndarray, target_xy: np.ndarray) -> float:
+    """θ_e: the project-wide rule of :func:`missionplan.graph.euclidean.default_theta_e`.
+
+    3 × the median distance from an FPG node (UAV start or target) to its nearest distinct
+    node; one rule for threat-free and threat scenarios, measured by refinement's owner.
+    """
+    return euclidean_default_theta_e(np.vstack([uav_xy, target_xy]))
 
 
 def start_thresholds(
@@ -122,9 +121,7 @@ def start_thresholds(
         theta_t=th_t,
         theta_p=params.theta_p if params.theta_p is not None else p0,
         theta_e=(
-            params.theta_e
-            if params.theta_e is not None
-            else default_theta_e(uav_xy, target_xy, diagonal)
+            params.theta_e if params.theta_e is not None else default_theta_e(uav_xy, target_xy)
         ),
     )
 

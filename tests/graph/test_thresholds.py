@@ -37,8 +37,8 @@ def test_start_values_follow_the_documented_rule() -> None:
     # 2nd nearest other target, worst case: (100, 60) → (0, 30) at √(100² + 30²).
     assert th.theta_t == pytest.approx(np.hypot(100.0, 30.0))
     assert th.theta_p == pytest.approx(PATH_DETOUR * max(th.theta_d, th.theta_t))
-    nn = [20.0, 20.0, np.hypot(50.0, 60.0), np.hypot(50.0, 10.0)]
-    assert th.theta_e == pytest.approx(np.median(nn))
+    # Nearest distinct node of u1, u2, t1..t4: 10, 50, 10, 20, 50, 50 → median 35, × 3.
+    assert th.theta_e == pytest.approx(3 * 35.0)
     assert th.theta_r == 5.0 and th.relaxations == 0
 
 
@@ -68,9 +68,9 @@ def test_relax_rules() -> None:
     assert relax_distance(100.0, 100.0) is None
 
 
-def test_theta_e_fallbacks() -> None:
-    """With one target θ_e is the median UAV distance; with none, 1 % of the diagonal."""
-    assert default_theta_e(UAVS, TARGETS[:1], 300.0) == pytest.approx(
-        np.median([10.0, np.hypot(100, 10)])
-    )
-    assert default_theta_e(UAVS, np.zeros((0, 2)), 300.0) == pytest.approx(3.0)
+def test_theta_e_ignores_coincident_nodes() -> None:
+    """θ_e is 3 × the median nearest *distinct* node distance."""
+    uavs = np.array([[0.0, 0.0], [0.0, 0.0]])
+    targets = np.array([[3.0, 4.0], [3.0, 4.0], [3.0, 8.0]])
+    # Distinct nodes (0,0), (3,4), (3,8): nearest 5, 4, 4 → median 4.
+    assert default_theta_e(uavs, targets) == pytest.approx(12.0)

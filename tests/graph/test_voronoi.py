@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
@@ -133,3 +135,25 @@ def test_waypoint_graph_is_deterministic() -> None:
     g2 = build_waypoint_graph(_scenario(CASES["random"]))
     np.testing.assert_array_equal(g1.xy, g2.xy)
     np.testing.assert_array_equal(g1.edges, g2.edges)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(3, 60), st.floats(0.0, 0.5))
+def test_random_threat_sets_give_connected_voronoi_graphs(seed: int, n: int, spill: float) -> None:
+    """Property: any random threat set (some outside the area) gives a connected WG whose
+    inner vertices are equidistant from their three nearest threats."""
+    rng = np.random.default_rng(seed)
+    pts = rng.uniform(-spill * 1000, (1 + spill) * 1000, (n, 2))
+    g = build_waypoint_graph(_scenario([tuple(p) for p in pts]))
+    assert _n_components(g) == 1
+    assert g.box.contains(g.xy).all()
+    inner = g.xy[~g.on_border]
+    d = np.sort(np.hypot(*(inner[:, None, :] - pts[None]).transpose(2, 0, 1)), axis=1)
+    np.testing.assert_allclose(d[:, 2], d[:, 0], rtol=1e-6)
+
+
+def test_threats_far_outside_the_box_leave_a_connected_graph() -> None:
+    """Threats whose ridges all miss the box still leave the border as a connected graph."""
+    g = build_waypoint_graph(_scenario([(-5e5, 0.0), (-5e5, 10.0), (-5e5 + 7.0, 3.0)]))
+    assert _n_components(g) == 1
+    assert len(g.edges) >= 4

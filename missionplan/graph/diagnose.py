@@ -89,14 +89,14 @@ def why_unreachable(
             parts.append(f"keep-out circles of threats {_threat_names(scenario, ko[:, 1])}")
         risky = cut & ~awg.blocked & ~rnd.kept
         if risky.any():
-            how = "fixed" if "theta_r" in fixed else "after relaxing"
+            how = "fixed" if "theta_r" in fixed else f"after {th.relaxations} relaxation(s)"
             parts.append(
                 f"{int(risky.sum())} edge(s) with risk above θ_r = {th.theta_r:.3g} ({how})"
             )
         if not parts:
             return "no UAV start is connected to its part of the waypoint graph"
         return "cut off from every UAV by " + " and ".join(parts)
-    names = [n for n in ("theta_d", "theta_t", "theta_p")]
+    names = ("theta_d", "theta_t", "theta_p")
     vals = ", ".join(
         f"{n.replace('theta_', 'θ_')} = {getattr(th, n):.1f} m"
         + (" (fixed)" if n in fixed else "")
@@ -112,6 +112,13 @@ def finish_checks(
     phi_eff: int,
     why: Callable[[int], str],
 ) -> None:
+    """Raise for unreachable targets (``why(j)`` explains target ``j``); warn for thin ones.
+
+    Raises
+    ------
+    missionplan.errors.PlanningError
+        Naming up to five targets that no UAV can reach, each with its reason.
+    """
     bad = np.flatnonzero(~reachable)
     if len(bad):
         clauses = [f"target {scenario.targets[j].id}: {why(int(j))}" for j in bad[:5]]
@@ -126,5 +133,5 @@ def finish_checks(
             f"{len(thin)} target(s) have fewer than φ = {phi_eff} FPG edges even after "
             f"relaxing the thresholds: {ids}",
             ThresholdRelaxedWarning,
-            stacklevel=3,
+            stacklevel=4,  # finish_checks ← FPG builder ← build_fpg ← caller
         )

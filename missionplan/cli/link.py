@@ -75,6 +75,13 @@ def _key(hex_key: str | None) -> bytes | None:
     help="Stop after S seconds (default: run until signalled).",
 )
 @click.option("--log", "log_path", type=click.Path(dir_okay=False), help="JSON-lines event log.")
+@click.option(
+    "--retry-ms",
+    default=250.0,
+    show_default=True,
+    type=click.FloatRange(1),
+    help="Vehicle re-request interval during uploads (20 retries, then cancel).",
+)
 def mock(
     vehicles: int,
     port: int,
@@ -90,9 +97,11 @@ def mock(
     signing_key: str | None,
     duration: float | None,
     log_path: str | None,
+    retry_ms: float,
 ) -> None:
     """Run mock autopilots that accept mission uploads over UDP (until Ctrl-C/SIGTERM)."""
     from missionplan.link.faults import FaultConfig
+    from missionplan.link.mission_protocol import Timeouts
     from missionplan.link.mock_vehicle import MockFleet
 
     faults = FaultConfig(loss=loss, duplicate=duplicate, reorder=reorder, delay=delay / 1000.0)
@@ -109,6 +118,7 @@ def mock(
             save_dir=save_dir,
             signing_key=_key(signing_key),
             log_path=log_path,
+            timeouts=Timeouts(ack=1.5, item=retry_ms / 1000.0, retries=20),
         )
     except OSError as exc:
         raise click.ClickException(f"cannot bind {host}:{port}: {exc.strerror or exc}") from None

@@ -378,20 +378,28 @@ class MockFleet:
         by_sock = {id(v.sock): v for v in self._vehicles}
         for v in self._vehicles:
             v._event(t0, "start", port=v.port, firmware=v.firmware)
+        deadlines = {id(v): 0.0 for v in self._vehicles}
         while not self._stop.is_set():
             now = time.monotonic()
             if duration is not None and now - t0 >= duration:
                 break
-            wake = min(v.deadline() for v in self._vehicles)
+            wake = min(deadlines.values())
             timeout = min(max(wake - now, 0.0), 0.1)
+            if duration is not None:
+                timeout = min(timeout, max(t0 + duration - now, 0.0))
+            busy: set[int] = set()
             for s in wait_readable(socks, timeout):
                 now = time.monotonic()
                 veh = by_sock[id(s)]
                 for data, addr in s.recv_all():
                     veh.on_datagram(data, addr, now)
+                busy.add(id(veh))
             now = time.monotonic()
+            # Step only vehicles with new datagrams or an expired deadline (cheap at scale).
             for v in self._vehicles:
-                v.step(now)
+                if id(v) in busy or deadlines[id(v)] <= now:
+                    v.step(now)
+                    deadlines[id(v)] = v.deadline()
         for v in self._vehicles:
             v._event(time.monotonic(), "stop", **v.stats)
 

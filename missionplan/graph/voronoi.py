@@ -5,10 +5,9 @@ the "minimal risk sub-path between a pair of threats"; ridge end points are the 
 
 Gaps filled (decisions):
 
-* **Padded box.** Ridges (finite and infinite) are clipped to the *padded box*: the
-  bounding box of the planning area, every UAV start and every target, grown on each side by
-  ``PAD_FRACTION`` (5 %) of its diagonal. The padding lets paths pass outside the area's
-  edge and keeps every UAV and target strictly inside the graph's hull.
+* **Box.** Ridges (finite and infinite) are clipped to the planning area, so routes never
+  leave it (see :func:`padded_box`; the box grows only if a UAV start or target lies
+  outside the area).
 * **Border.** The box's border is part of the graph, split at every point where a ridge
   meets it and at its corners, so the graph is connected even where ridges are infinite.
 * **Merging.** Points closer than ``MERGE_FRACTION`` (1e-9) of the box diagonal are one
@@ -63,19 +62,24 @@ class RawWaypointGraph:
 
 
 def padded_box(scenario: Scenario, pad_fraction: float = PAD_FRACTION) -> Box:
-    """Bounding box of the area, UAV starts and targets, padded by a fraction of its diagonal."""
+    """The planning area, grown only where a UAV start or target lies outside it.
+
+    Routes stay inside the scenario's area: an operator's area is the airspace cleared for
+    the mission (a scenario without one already gets a padded bounding box). Points outside
+    it (possible through the Python API; the file loader refuses them) grow the box to their
+    bounding box padded by ``pad_fraction`` of its diagonal, so they stay strictly inside.
+    """
     area = scenario.area
     assert area is not None  # Scenario always fills it
-    pts = np.vstack(
-        [
-            [[area.min_x, area.min_y], [area.max_x, area.max_y]],
-            scenario.uav_xy,
-            scenario.target_xy.reshape(-1, 2),
-        ]
-    )
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    pad = pad_fraction * float(np.hypot(*(hi - lo)))
-    return Box(lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad)
+    pts = np.vstack([scenario.uav_xy, scenario.target_xy.reshape(-1, 2)])
+    lo = np.array([area.min_x, area.min_y])
+    hi = np.array([area.max_x, area.max_y])
+    p_lo, p_hi = pts.min(axis=0), pts.max(axis=0)
+    if np.any(p_lo < lo) or np.any(p_hi > hi):
+        pad = pad_fraction * float(np.hypot(*(p_hi - p_lo)))
+        lo = np.minimum(lo, p_lo - pad)
+        hi = np.maximum(hi, p_hi + pad)
+    return Box(float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
 
 
 def _unique_sites(threat_xy: np.ndarray, tol: float) -> np.ndarray:

@@ -44,12 +44,21 @@ CASES = {
 }
 
 
-def test_padded_box_contains_area_and_anchors_with_margin() -> None:
-    """The padded box grows the bounding box by 5 % of its diagonal on every side."""
-    sc = _scenario([(500.0, 500.0)])
+def test_box_is_the_area_when_every_point_lies_inside_it() -> None:
+    """With all starts and targets inside the area, the graph is clipped to the area itself."""
+    assert padded_box(_scenario([(500.0, 500.0)])) == Box(0.0, 0.0, 1000.0, 1000.0)
+
+
+def test_box_grows_past_the_area_only_for_points_outside_it() -> None:
+    """A target outside the area grows the box to the points' bounding box plus a margin."""
+    sc = Scenario(
+        uavs=(UAV("u1", (100.0, 100.0)),),
+        targets=(Target("t1", (1200.0, 900.0)),),
+        area=Area(0.0, 0.0, 1000.0, 1000.0),
+    )
     box = padded_box(sc)
-    pad = 0.05 * np.hypot(1000.0, 1000.0)
-    assert box == Box(-pad, -pad, 1000.0 + pad, 1000.0 + pad)
+    pad = 0.05 * np.hypot(1100.0, 800.0)
+    assert box == Box(0.0, 0.0, 1200.0 + pad, 1000.0)
 
 
 def test_no_threats_means_no_graph() -> None:

@@ -67,6 +67,7 @@ __all__ = [
     "MissionDownloader",
     "TRANSITIONS",
     "MISSION_TYPE_ALL",
+    "to_dot",
 ]
 
 MISSION_TYPE_ALL = 255
@@ -447,9 +448,22 @@ class MissionServer(_Machine):
         self.state = ServerState.IDLE
         self._deadline = None
 
+    def _busy(self, peer: Peer, mission_type: int) -> bool:
+        """During an upload: DENIED for other peers; the uploader itself abandons it.
+
+        A GCS that starts a download has given up its upload (typically a delayed duplicate
+        MISSION_COUNT started a spurious one), so the upload is cancelled, not the download.
+        """
+        if self.state is not ServerState.RECEIVING or self._up is None:
+            return False
+        if peer == self._up.peer:
+            self._abort(Result.OPERATION_CANCELLED)
+            return False
+        self._ack(peer, Result.DENIED, mission_type)
+        return True
+
     def _on_request_list(self, msg: MissionRequestList, peer: Peer, now: float) -> None:
-        if self.state is ServerState.RECEIVING:
-            self._ack(peer, Result.DENIED, msg.mission_type)
+        if self._busy(peer, msg.mission_type):
             return
         if msg.mission_type not in (MISSION, FENCE, RALLY) or (
             msg.mission_type != MISSION and peer.mavlink < 2
@@ -466,8 +480,7 @@ class MissionServer(_Machine):
             self.state = ServerState.IDLE
 
     def _on_request(self, msg: MissionRequest, peer: Peer, now: float) -> None:
-        if self.state is ServerState.RECEIVING:
-            self._ack(peer, Result.DENIED, msg.mission_type)
+        if self._busy(peer, msg.mission_type):
             return
         items = self.items(msg.mission_type) if msg.mission_type in self._store else ()
         if not 0 <= msg.seq < len(items):
@@ -573,9 +586,13 @@ class _GcsMachine(_Machine):
 
     def _check_can_start(self) -> None:
         if self.state.value != "idle":  # type: ignore[attr-defined]
-            raise LocalProtocolError(
-                f"{type(self).__name__} already used (state {self.state.value})"  # type: ignore[attr-defined]
-            )
+            self._local_error(f"{type(self).__name__} already used (state {self.state.value})")  # type: ignore[attr-defined]
+
+    def _local_error(self, message: str) -> None:
+        """Misuse: the machine moves to FAILED (every later start refuses) and raises."""
+        self.state = self._failed_state  # type: ignore[attr-defined]
+        self._deadline = None
+        raise LocalProtocolError(message)
 
     def _fail(self, reason: str, result: int | None, cancel: bool) -> None:
         if cancel:
@@ -622,9 +639,9 @@ class MissionUploader(_GcsMachine):
         items = tuple(items)
         types = {it.mission_type for it in items}
         if len(types) > 1:
-            raise LocalProtocolError(f"mixed mission types {sorted(types)} in one upload")
+            self._local_error(f"mixed mission types {sorted(types)} in one upload")
         if any(it.seq != i for i, it in enumerate(items)):
-            raise LocalProtocolError("item seq must be 0..n-1 in order")
+            self._local_error("item seq must be 0..n-1 in order")
         self.mission_type = types.pop() if types else self.mission_type
         self._items = items
         self._send(MissionCount(len(items), self.mission_type))
@@ -802,6 +819,18 @@ def _downloader_table() -> dict:
         t[(s, MissionItemMsg)] = "_on_item"
         t[(s, MissionAck)] = "_on_ack"
     return t
+
+
+def to_dot(machine: str) -> str:
+    """Graphviz ``dot`` text of one machine's table (ignored messages left out), for docs."""
+    lines = [f"digraph {machine} {{", "  rankdir=LR;"]
+    for (state, mtype), handler in TRANSITIONS[machine].items():
+        if handler != "_ignore":
+            lines.append(
+                f'  "{state.value}" -> "{state.value}" [label="{mtype.__name__} / {handler}"];'
+            )
+    lines.append("}")
+    return "\n".join(lines) + "\n"
 
 
 #: ``TRANSITIONS[machine][(state, message type)]`` → handler method name. Every

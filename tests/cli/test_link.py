@@ -126,3 +126,37 @@ def test_mock_rejects_bad_signing_key():
     """A signing key that is not 32 bytes is a usage error."""
     r = run("mock", "--port", "0", "--duration", "0", "--signing-key", "abcd")
     assert r.exit_code == 2 and "32 bytes" in r.output
+
+
+def test_mock_stops_cleanly_on_sigterm(tmp_path):
+    """`missionplan mock` as a process exits 0 on SIGTERM and logs its stop."""
+    import signal
+    import subprocess
+    import sys
+
+    log = tmp_path / "log.jsonl"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "missionplan", "mock", "--port", "0", "--log", str(log)],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert "vehicle(s)" in proc.stderr.readline()
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=10) == 0
+    assert json.loads(log.read_text().splitlines()[-1])["event"] == "stop"
+
+
+def test_live_progress_draws_one_line_per_uav(capsys):
+    """On a terminal the progress shows one line per UAV and redraws in place."""
+    from missionplan.cli.link import _Live
+
+    live = _Live(["alpha", "bravo"], enabled=True)
+    live.update("alpha", "upload mission", 3, 10)
+    live._last = 0.0
+    live.update("bravo", "download fence", 1, 4)
+    err = capsys.readouterr().err
+    assert "alpha  upload mission 3/10" in err and "bravo  download fence 1/4" in err
+    assert "\x1b[2A" in err  # cursor moved up over the two lines before redrawing
+    quiet = _Live(["alpha"], enabled=False)
+    quiet.update("alpha", "upload", 1, 2)
+    assert capsys.readouterr().err == ""

@@ -6,6 +6,8 @@ import math
 from dataclasses import replace
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from missionplan.errors import LocalProtocolError, RemoteProtocolError
 from missionplan.link.faults import FaultConfig
@@ -374,3 +376,53 @@ def test_gcs_ignores_other_systems_and_mission_types():
     up.receive(MissionRequest(0, FENCE), VEHICLE_PEER, 0.01)
     up.receive(MissionRequestList(), VEHICLE_PEER, 0.01)
     assert up.state is UploaderState.COUNTING
+
+
+def test_local_error_moves_machine_to_failed():
+    """A misuse leaves the machine FAILED, so even a correct later start refuses."""
+    up = MissionUploader(VEHICLE_PEER)
+    with pytest.raises(LocalProtocolError):
+        up.start_upload(make_mission(2, "px4")[1:], 0.0)
+    assert up.state is UploaderState.FAILED
+    with pytest.raises(LocalProtocolError):
+        up.start_upload(make_mission(2, "px4"), 0.0)
+
+
+def test_uploader_download_abandons_its_own_spurious_upload():
+    """A REQUEST_LIST from the uploading GCS itself cancels that upload instead of DENIED."""
+    server = MissionServer("ardupilot")
+    server.receive(MissionCount(3, MISSION), GCS_PEER, 0.0)
+    server.pop_outgoing()
+    server.receive(MissionRequestList(MISSION), GCS_PEER, 0.01)
+    assert [type(o.msg) for o in server.pop_outgoing()] == [MissionCount]
+    assert any(isinstance(e, UploadAborted) for e in server.pop_events())
+
+
+def test_state_diagram_names_every_state():
+    """The dot rendering of each table mentions every state that handles something."""
+    from missionplan.link.mission_protocol import to_dot
+
+    dot = to_dot("server")
+    assert dot.startswith("digraph server") and all(s.value in dot for s in ServerState)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    loss=st.floats(0, 0.4),
+    dup=st.floats(0, 0.4),
+    reorder=st.floats(0, 0.4),
+    seed=st.integers(0, 2**32 - 1),
+    n=st.integers(0, 25),
+    firmware=st.sampled_from(["ardupilot", "px4"]),
+)
+def test_never_silently_wrong(loss, dup, reorder, seed, n, firmware):
+    """For any fault mix, a completed upload means the vehicle holds exactly the items."""
+    faults = FaultConfig(loss=loss, duplicate=dup, reorder=reorder, delay=0.001)
+    items = make_mission(n, firmware)
+    server = MissionServer(firmware, timeouts=PATIENT)
+    old = server.items()
+    ev, _ = upload(server, items, up=faults, down=faults, seed=seed, timeouts=PATIENT)
+    if isinstance(ev, UploadComplete):
+        assert compare_items(items, server.items(), firmware) == []
+    else:
+        assert isinstance(ev, UploadFailed) and server.items() == old

@@ -126,3 +126,42 @@ def test_read_outdir_errors(tmp_path):
     files[0].path.write_text(json.dumps(doc))
     with pytest.raises(ScenarioError, match="uav0.mission.json"):
         read_outdir(tmp_path / "out")
+
+
+@pytest.mark.parametrize(
+    ("change", "code"),
+    [
+        ({"frame": 1}, "UNSUPPORTED_FRAME"),
+        ({"command": 999}, "UNSUPPORTED"),
+        ({"param1": float("nan")}, "INVALID_PARAM1"),
+    ],
+)
+def test_bad_item_codes_over_udp_are_final(mock_fleet, tmp_path, change, code):
+    """A bad item is refused with its MAV_MISSION_RESULT, not retried, old mission kept."""
+    from dataclasses import replace
+
+    mission = list(make_mission(3, "ardupilot"))
+    mission[2] = replace(mission[2], **change)
+    files = read_outdir(write_outdir(tmp_path / "o", [("a", 1, "ardupilot", mission, (), ())]))
+    fleet = mock_fleet(1)
+    (r,) = upload_fleet(files, {"a": fleet.links[0]}, **KW)
+    assert not r.ok and code in r.error and r.attempts == 1
+    assert len(fleet.vehicle(1).mission) == 1  # only home: nothing stored
+
+
+def test_denied_by_busy_vehicle_is_retried_with_backoff(mock_fleet, tmp_path):
+    """While another GCS holds an upload, we get DENIED and succeed on a later attempt."""
+    import socket
+
+    from missionplan.link.codec import Codec
+    from missionplan.link.mission_protocol import MissionCount, Peer
+
+    fleet = mock_fleet(1, timeouts=Timeouts(item=0.05, retries=6))  # foreign upload dies in 0.35 s
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    s.sendto(Codec(254, 190).encode(MissionCount(5, 0), Peer(1, 1)), ("127.0.0.1", fleet.ports[0]))
+    s.close()
+    files = outdir(tmp_path, [("ardupilot", 3, False)])
+    (r,) = upload_fleet(files, {"uav0": fleet.links[0]}, **{**KW, "backoff": 0.2})
+    assert r.ok and r.verified and r.attempts >= 5  # 4 transfers + at least one retry
+    assert 15 in fleet.vehicle(1).uploads_aborted  # the foreign upload was cancelled

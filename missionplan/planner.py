@@ -88,6 +88,11 @@ def plan(
         cb.on_stage_start("refinement")
         t0 = time.perf_counter()
         routes, stats = refine(fpg, routes, params, rng)
+        if params.polish:
+            from missionplan.refine.polish import polish
+
+            routes, polish_stats = polish(fpg, routes, params)
+            stats.update({f"polish_{k}": v for k, v in polish_stats.items()})
         timings["refinement"] = time.perf_counter() - t0
         cb.on_stage_end("refinement", timings["refinement"])
     return assemble_plan(scenario, params, seed, fpg, routes, timings, stats)

@@ -55,6 +55,12 @@ class PlannerParams:
         How many times the threshold iteration may relax before giving up.
     return_home:
         Plan (and count in the objective) the way back to each UAV's start.
+    polish:
+        After the paper's exchange refinement, run a classic min-max local search
+        (:mod:`missionplan.refine.polish`: within-route 2-opt and or-opt, between-route
+        relocate and swap) that only accepts moves lowering (max λ_i, Σ λ_i). Not in the
+        paper; on by default because operators want the shortest longest route. Only runs
+        when ``refine`` is on, so ``refine=False`` is always the paper's raw assignment.
     """
 
     method: Method = "two-stage"
@@ -73,6 +79,7 @@ class PlannerParams:
     rejection_rate: float = 0.98
     max_relaxations: int = 12
     return_home: bool = False
+    polish: bool = True
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:

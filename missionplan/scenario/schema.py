@@ -172,6 +172,7 @@ class PlannerEntry(_Entry):
     rejection_rate: Annotated[Finite, Field(gt=0.0, le=1.0)] = _PLANNER["rejection_rate"]
     max_relaxations: _Count = _PLANNER["max_relaxations"]
     return_home: StrictBool = _PLANNER["return_home"]
+    polish: StrictBool = _PLANNER["polish"]
     seed: Annotated[StrictInt, Field(ge=0)] = 0
 
     def params(self) -> PlannerParams:

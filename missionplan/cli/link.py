@@ -122,19 +122,20 @@ def mock(
         )
     except OSError as exc:
         raise click.ClickException(f"cannot bind {host}:{port}: {exc.strerror or exc}") from None
-    ports = ", ".join(str(p) for p in fleet.ports)
-    click.echo(
-        f"mock: {vehicles} {firmware} vehicle(s), sysid 1..{vehicles}, on {host} ports {ports}",
-        err=True,
-    )
 
     def _term(_sig: int, _frame: Any) -> None:
-        fleet._stop.set()
+        fleet.request_stop()
 
+    # Installed before the ready line, so a supervisor may SIGTERM as soon as it reads it.
     old = (
         signal.signal(signal.SIGTERM, _term)
         if threading.current_thread() is threading.main_thread()
         else None
+    )
+    ports = ", ".join(str(p) for p in fleet.ports)
+    click.echo(
+        f"mock: {vehicles} {firmware} vehicle(s), sysid 1..{vehicles}, on {host} ports {ports}",
+        err=True,
     )
     try:
         fleet.run(duration)

@@ -403,6 +403,10 @@ class MockFleet:
         for v in self._vehicles:
             v._event(time.monotonic(), "stop", **v.stats)
 
+    def request_stop(self) -> None:
+        """Ask :meth:`run` to return soon; safe from signal handlers and other threads."""
+        self._stop.set()
+
     def stop(self) -> None:
         """Stop the loop (thread joined) and close sockets and log."""
         self._stop.set()

@@ -66,6 +66,7 @@ def run_build(
     firmware: str | None = None,
     force: bool = False,
     max_items: int = DEFAULT_MAX_ITEMS,
+    plot: bool = False,
     progress: StageProgress | None = None,
 ) -> tuple[dict[str, Any], dict[str, float]]:
     """Do the whole build; return the summary document and the stage timings (s)."""
@@ -92,7 +93,11 @@ def run_build(
     t0 = time.perf_counter()
     missions = build_missions(result, sf, firmware)  # type: ignore[arg-type]
     check_item_limit(missions, max_items)
-    files = render_bundle(result, sf, missions)
+    files: dict[str, str | bytes] = dict(render_bundle(result, sf, missions))
+    if plot:
+        from missionplan.plotting import render_plan_png
+
+        files["plan.png"] = render_plan_png(result, sf)
     write_output_dir(out, files, force=force)
     timings["export"] = time.perf_counter() - t0
     progress.on_stage_end("export", timings["export"])
@@ -141,6 +146,7 @@ def _table(doc: dict[str, Any]) -> str:
 @click.option("--seed", type=click.IntRange(min=0), help="Random seed (file's planner: seed).")
 @click.option("--firmware", type=click.Choice(["ardupilot", "px4"]), help="Firmware of every UAV.")
 @click.option("--force", is_flag=True, help="Replace a non-empty folder missionplan did not make.")
+@click.option("--plot", is_flag=True, help="Also write plan.png, a map of the plan.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress and no table.")
 @click.option("--json", "as_json", is_flag=True, help="Print the summary as JSON on stdout.")
 @click.option(
@@ -158,17 +164,19 @@ def build(
     seed: int | None,
     firmware: str | None,
     force: bool,
+    plot: bool,
     quiet: bool,
     as_json: bool,
     max_items: int,
 ) -> None:
     """Plan SCENARIO and write QGC .plan, .waypoints, .mission.json, summary.json and
-    plan.geojson into --out.
+    plan.geojson (and plan.png with --plot) into --out.
 
     \b
     Examples:
       missionplan build scenario.yaml --out missions/
       missionplan build scenario.yaml --out m --method pe --firmware px4 --json
+      missionplan build scenario.yaml --out m --plot
     """
     progress = StageProgress(progress_enabled(quiet))
     with warnings.catch_warnings(record=True) as caught:
@@ -183,6 +191,7 @@ def build(
                 firmware=firmware,
                 force=force,
                 max_items=max_items,
+                plot=plot,
                 progress=progress,
             )
         finally:

@@ -13,6 +13,7 @@ from missionplan.plotting.plot_routes import plot_routes as plot_routes
 from missionplan.plotting.plot_threats import plot_threats as plot_threats
 from missionplan.plotting.plot_waypoint_graph import plot_waypoint_graph as plot_waypoint_graph
 from missionplan.plotting.risk_field import risk_field as risk_field
+from missionplan.plotting.write_plan_png import render_plan_png as render_plan_png
 from missionplan.plotting.write_plan_png import write_plan_png as write_plan_png
 
 __all__ = [
@@ -23,5 +24,6 @@ __all__ = [
     "plot_threats",
     "plot_waypoint_graph",
     "risk_field",
+    "render_plan_png",
     "write_plan_png",
 ]

@@ -60,6 +60,15 @@ def test_build_writes_every_file_and_a_table(calls: list, tmp_path: Path) -> Non
     assert rows[0].split()[1:3] == ["2", "2.19"]
 
 
+def test_plot_flag_adds_a_png_inside_the_folder(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
+    """--plot writes plan.png (a real PNG) into the output folder; without it there is none."""
+    with_plot, without = tmp_path / "p", tmp_path / "n"
+    assert _run("build", "s.yaml", "--out", str(with_plot), "--plot", "-q").exit_code == 0
+    assert _run("build", "s.yaml", "--out", str(without), "-q").exit_code == 0
+    assert (with_plot / "plan.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not (without / "plan.png").exists()
+
+
 def test_same_seed_gives_byte_identical_folders(calls: list, tmp_path: Path) -> None:  # type: ignore[type-arg]
     """Two builds of the same scenario and seed produce the same bytes in every file."""
     a, b = tmp_path / "a", tmp_path / "b"

@@ -122,7 +122,13 @@ class GcsLink:
             self._heartbeat(now)
             for d in self._pump(min(end - now, self._next_beat - now, 0.2)):
                 m = d.raw
-                if m.get_type() == "HEARTBEAT" and int(m.type) != mavlink2.MAV_TYPE_GCS:
+                # The flight controller: not a GCS, not a component without an autopilot
+                # (cameras, companions share the sysid with MAV_AUTOPILOT_INVALID).
+                if (
+                    m.get_type() == "HEARTBEAT"
+                    and int(m.type) != mavlink2.MAV_TYPE_GCS
+                    and int(m.autopilot) != mavlink2.MAV_AUTOPILOT_INVALID
+                ):
                     self.vehicle = Peer(d.peer.sysid, d.peer.compid, 2)
                     self.autopilot = int(m.autopilot)
                     self.firmware = FIRMWARE_BY_AUTOPILOT.get(self.autopilot, "generic")

@@ -136,3 +136,24 @@ def test_max_items_gives_no_space(mock_fleet):
 def test_indirect_parametrization_gives_the_fleet(mock_fleet):
     """With indirect parametrization the fixture is the running fleet itself."""
     assert mock_fleet.vehicle(1).firmware == "px4" and len(mock_fleet.links) == 1
+
+
+def test_gcs_udpin_picks_the_autopilot_heartbeat():
+    """Over udpin, a camera heartbeat (autopilot INVALID) is skipped for the autopilot's."""
+    from missionplan.link.udp import UdpSocket
+
+    probe = UdpSocket()
+    port = probe.port
+    probe.close()
+    with GcsLink(f"udpin:127.0.0.1:{port}", 1) as link:
+        cam, fc = Codec(1, 100), Codec(1, 1)
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.sendto(
+            cam.encode(mavlink2.MAVLink_heartbeat_message(30, 8, 0, 0, 4, 3)), ("127.0.0.1", port)
+        )
+        s.sendto(
+            fc.encode(mavlink2.MAVLink_heartbeat_message(2, 12, 0, 0, 4, 3)), ("127.0.0.1", port)
+        )
+        assert link.wait_heartbeat(3) == "px4"
+        assert link.vehicle == Peer(1, 1)
+        s.close()

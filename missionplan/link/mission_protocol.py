@@ -20,6 +20,14 @@ Decisions:
   sends mission, fence, rally one after another, so this changes nothing for it).
 * Uploads are atomic on both firmwares: a failed or cancelled upload leaves the old list
   intact (real ArduPilot is not atomic; the brief asks for the old mission to survive).
+* During an upload, a download request from *another* GCS is DENIED, but one from the
+  uploading GCS itself cancels the upload (it has moved on: typically a delayed duplicate
+  MISSION_COUNT had started a spurious upload).
+* GCS machines: misuse raises :class:`LocalProtocolError` and moves the machine to FAILED,
+  so every later ``start_*`` refuses; datagrams arriving after FAILED/DONE are ignored (UDP
+  keeps delivering stragglers). Peer errors end in ``UploadFailed`` / ``DownloadFailed``
+  carrying the reason and MAV_MISSION_RESULT (``UploadFailed.error`` is a
+  :class:`RemoteProtocolError`).
 * After an accepted upload, a repeat of the last item from the same GCS is acknowledged
   ACCEPTED again (PX4 §3.9), so a lost final ACK costs one GCS timeout, not a re-upload.
 * The GCS uploader, on its timeout, resends MISSION_COUNT if no request came yet, else the

@@ -17,7 +17,16 @@ Gap filled, randomness: refinement of run (seed, method) gets
 that seed, fresh for every run, so results do not depend on run order or ``jobs``.
 
 A run that raises is recorded with ``status="error"`` and the exception text; if the FPG
-itself cannot be built, all six runs of that instance are recorded so. Nothing is hidden.
+itself cannot be built, all runs of that instance are recorded so. Nothing is hidden.
+
+Not in the paper, opt-in (``polish=True``): one seventh run per instance, method
+``"two-stage+polish"`` (:data:`missionplan.bench.table.POLISHED`), is the refined
+Two-Stage routes of that very instance and seed, polished by
+:func:`missionplan.refine.polish.polish`; its ``time_s`` is assignment + refinement +
+polish. The paper's six runs are computed exactly as without it (refinement is called
+directly, never through the planner, so they are never polished). Gap filled: the
+library default stays the paper's six runs so callers and files that expect them are
+unchanged; ``missionplan bench paper`` asks for the seventh.
 """
 
 from __future__ import annotations
@@ -33,6 +42,7 @@ import numpy as np
 
 from missionplan.bench.instances import paper_instance
 from missionplan.bench.runs import RunRecord, sort_key
+from missionplan.bench.table import POLISHED
 from missionplan.graph.fpg import FeasiblePathsGraph
 from missionplan.scenario.model import Scenario
 from missionplan.scenario.params import METHODS, PlannerParams
@@ -54,11 +64,20 @@ PAPER_SEEDS = 20
 
 @dataclass(frozen=True)
 class InstanceTask:
-    """One instance of the bench: ``paper_instance(seed, targets)`` planned on ``distances``."""
+    """One instance of the bench: ``paper_instance(seed, targets)`` planned on ``distances``.
+
+    ``polish`` adds the seventh run (Two-Stage + ref. + polish, not in the paper).
+    """
 
     seed: int
     targets: int
     distances: Distances = "euclidean"
+    polish: bool = False
+
+    def runs(self) -> list[tuple[str, bool]]:
+        """(method, refine) of every run of this instance, in record order."""
+        out = [(m, r) for m in METHODS for r in (False, True)]
+        return out + [(POLISHED, True)] if self.polish else out
 
 
 def _build_fpg(scenario: Scenario, distances: Distances) -> FeasiblePathsGraph:
@@ -84,6 +103,15 @@ def _refine(
 
     refined, _stats = refine(fpg, routes, params, np.random.default_rng(seed))
     return [list(r) for r in refined]
+
+
+def _polish(
+    fpg: FeasiblePathsGraph, routes: list[list[int]], params: PlannerParams
+) -> list[list[int]]:
+    from missionplan.refine.polish import polish
+
+    polished, _stats = polish(fpg, routes, params)
+    return [list(r) for r in polished]
 
 
 def route_lengths(fpg: FeasiblePathsGraph, routes: Sequence[Sequence[int]]) -> np.ndarray:
@@ -112,7 +140,10 @@ def _error_text(exc: BaseException) -> str:
 
 
 def run_instance(task: InstanceTask) -> list[RunRecord]:
-    """The six runs (3 methods × refinement off/on) of one instance, never raising."""
+    """The six runs (3 methods × refinement off/on) of one instance, never raising.
+
+    With ``task.polish`` a seventh: the refined Two-Stage routes, polished.
+    """
     nan = math.nan
 
     def record(method: str, refine: bool, graph_s: float, **kw: object) -> RunRecord:
@@ -136,7 +167,7 @@ def run_instance(task: InstanceTask) -> list[RunRecord]:
     except Exception as exc:  # recorded, not raised: a failed instance is a result
         graph_s = time.perf_counter() - t0
         text = "graph: " + _error_text(exc)
-        return [record(m, r, graph_s, error=text) for m in METHODS for r in (False, True)]
+        return [record(m, r, graph_s, error=text) for m, r in task.runs()]
     graph_s = time.perf_counter() - t0
 
     def measured(lengths: np.ndarray, seconds: float) -> dict[str, object]:
@@ -161,17 +192,39 @@ def run_instance(task: InstanceTask) -> list[RunRecord]:
             )
         except Exception as exc:
             text = "assignment: " + _error_text(exc)
-            out += [record(method, r, graph_s, error=text) for r in (False, True)]
+            out += [record(m, r, graph_s, error=text) for m, r in task.runs() if m in _of(method)]
             continue
+        params = PlannerParams(method=method, refine=True)  # type: ignore[arg-type]
         try:
             t1 = time.perf_counter()
-            refined = _refine(fpg, routes, PlannerParams(method=method, refine=True), task.seed)  # type: ignore[arg-type]
+            refined = _refine(fpg, routes, params, task.seed)
             refine_s = time.perf_counter() - t1
             lengths = route_lengths(fpg, refined)
             out.append(record(method, True, graph_s, **measured(lengths, assign_s + refine_s)))
         except Exception as exc:
-            out.append(record(method, True, graph_s, error="refinement: " + _error_text(exc)))
+            text = "refinement: " + _error_text(exc)
+            out += [
+                record(m, True, graph_s, error=text)
+                for m, r in task.runs()
+                if r and m in _of(method)
+            ]
+            continue
+        if task.polish and method == "two-stage":
+            try:
+                t1 = time.perf_counter()
+                polished = _polish(fpg, refined, params)
+                polish_s = time.perf_counter() - t1
+                lengths = route_lengths(fpg, polished)
+                total_s = assign_s + refine_s + polish_s
+                out.append(record(POLISHED, True, graph_s, **measured(lengths, total_s)))
+            except Exception as exc:
+                out.append(record(POLISHED, True, graph_s, error="polish: " + _error_text(exc)))
     return out
+
+
+def _of(method: str) -> tuple[str, ...]:
+    """The bench methods whose runs start from ``method``'s assignment."""
+    return (method, POLISHED) if method == "two-stage" else (method,)
 
 
 def run_paper_bench(
@@ -180,15 +233,19 @@ def run_paper_bench(
     distances: Distances = "euclidean",
     jobs: int = 1,
     on_done: Callable[[InstanceTask], None] | None = None,
+    polish: bool = False,
 ) -> list[RunRecord]:
     """Run every (seed, targets) instance, over ``jobs`` processes, and return sorted rows.
 
+    ``polish`` adds each instance's seventh run, Two-Stage + ref. + polish (not in the
+    paper; see the module docstring).
+
     ``jobs == 1`` runs in this process (no pool). With more, instances are spread over a
     :class:`~concurrent.futures.ProcessPoolExecutor`; a worker that dies is recorded as an
-    error on the six runs of its instance. ``on_done`` is called once per finished
+    error on all runs of its instance. ``on_done`` is called once per finished
     instance (the CLI's progress bar).
     """
-    tasks = [InstanceTask(int(s), int(t), distances) for t in targets for s in seeds]
+    tasks = [InstanceTask(int(s), int(t), distances, polish) for t in targets for s in seeds]
     records: list[RunRecord] = []
     if jobs <= 1:
         for task in tasks:
@@ -215,6 +272,5 @@ def _failed(task: InstanceTask, text: str) -> list[RunRecord]:
         RunRecord(
             task.seed, task.targets, task.distances, m, r, nan, nan, nan, nan, nan, "error", text
         )
-        for m in METHODS
-        for r in (False, True)
+        for m, r in task.runs()
     ]

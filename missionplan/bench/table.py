@@ -2,6 +2,10 @@
 
 Pure aggregation over :class:`~missionplan.bench.runs.RunRecord` rows; the markdown is
 what ``table.md`` holds and the figures plot the same :class:`Cell` values.
+
+Beside the paper's six series, rows of method :data:`POLISHED` (Two-Stage, refined, then
+polished by :mod:`missionplan.refine.polish`: NOT in the paper) get their own column,
+marked with an asterisk and a footnote, whenever the records hold them.
 """
 
 from __future__ import annotations
@@ -22,7 +26,10 @@ __all__ = [
     "markdown_table",
     "paper_tables",
     "SERIES",
+    "POLISHED",
+    "EXTRA_SERIES",
     "series_label",
+    "series_in",
 ]
 
 # (method, refine) in the order of the paper's legends.
@@ -31,11 +38,30 @@ SERIES: tuple[tuple[str, bool], ...] = tuple(
 )
 _LABEL = {"te": "TE", "pe": "PE", "two-stage": "Two-Stage"}
 
+POLISHED = "two-stage+polish"
+"""Method name of the bench's one run that is not in the paper: Two-Stage + ref. + polish."""
+EXTRA_SERIES: tuple[tuple[str, bool], ...] = ((POLISHED, True),)
+"""Series beyond the paper's six, shown when the records hold them."""
+_EXTRA_LABEL = {POLISHED: "Two-Stage + ref. + polish*"}
+_BASE = {POLISHED: "two-stage"}  # its unrefined counterpart, for the paired improvement
+_FOOTNOTE = (
+    "\\* Not in the paper: the Two-Stage run, refined, then polished by a min-max local "
+    "search (2-opt, or-opt, relocate, swap; `missionplan.refine.polish`)."
+)
+
 
 def series_label(method: str, refine: bool | None) -> str:
     """``"PE"``, ``"PE + ref."``; ``refine=None`` gives the method name alone."""
+    if method in _EXTRA_LABEL:
+        return _EXTRA_LABEL[method]
     name = _LABEL.get(method, method)
     return f"{name} + ref." if refine else name
+
+
+def series_in(records: Iterable[RunRecord]) -> list[tuple[str, bool]]:
+    """The paper's six series, then each of :data:`EXTRA_SERIES` that ``records`` hold."""
+    methods = {r.method for r in records}
+    return [*SERIES, *(s for s in EXTRA_SERIES if s[0] in methods)]
 
 
 @dataclass(frozen=True)
@@ -89,11 +115,19 @@ def aggregate(
 def aggregate_improvement(records: Iterable[RunRecord]) -> dict[tuple[int, str], Cell]:
     """``(targets, method) → Cell`` of max λ without refinement minus max λ with it (km).
 
-    Paired per seed (Fig. 1.3): a seed counts only when both of its runs are ok.
+    Paired per seed (Fig. 1.3): a seed counts only when both of its runs are ok. The
+    polished run (:data:`POLISHED`) is paired with the unrefined Two-Stage run of its
+    seed: its cell is the gain of refinement and polish together.
     """
+    records = list(records)
     by: dict[tuple[int, str, int], dict[bool, RunRecord]] = defaultdict(dict)
     for r in records:
         by[(r.targets, r.method, r.seed)][r.refine] = r
+    for r in records:
+        if r.method in _BASE:
+            base = by.get((r.targets, _BASE[r.method], r.seed), {}).get(False)
+            if base is not None:
+                by[(r.targets, r.method, r.seed)][False] = base
     ok: dict[tuple[int, str], list[float]] = defaultdict(list)
     bad: dict[tuple[int, str], int] = defaultdict(int)
     for (t, m, _s), pair in by.items():
@@ -125,18 +159,26 @@ def markdown_table(
 
 
 def paper_tables(records: Sequence[RunRecord]) -> str:
-    """The three tables of §2 (Figs. 1.2-1.4) as markdown sections, plus failures if any."""
-    methods: list[tuple[str, bool | None]] = [(m, None) for m in ("te", "pe", "two-stage")]
+    """The three tables of §2 (Figs. 1.2-1.4) as markdown sections, plus failures if any.
+
+    A polished column (not in the paper) is added when the records hold one, with a
+    footnote saying what it is.
+    """
+    series = series_in(records)
+    methods: list[tuple[str, bool | None]] = [(m, None) for m, r in series if r]
     parts = [
         "### Maximum path length max λ_i (km), mean ± std over seeds (Fig. 1.2)",
-        markdown_table(aggregate(records, lambda r: r.max_km), list(SERIES)),
+        markdown_table(aggregate(records, lambda r: r.max_km), series),
         "### Improvement of max λ_i from refinement (km), paired per seed (Fig. 1.3)",
         markdown_table(aggregate_improvement(records), methods),
         "### max λ_i − mean λ_i (km) (Fig. 1.4)",
-        markdown_table(aggregate(records, lambda r: r.max_minus_mean_km), list(SERIES)),
-        "### Run time per run (s): assignment, plus refinement where refined",
-        markdown_table(aggregate(records, lambda r: r.time_s), list(SERIES), digits=4),
+        markdown_table(aggregate(records, lambda r: r.max_minus_mean_km), series),
+        "### Run time per run (s): assignment, plus refinement where refined "
+        "(plus polish where polished)",
+        markdown_table(aggregate(records, lambda r: r.time_s), series, digits=4),
     ]
+    if len(series) > len(SERIES):
+        parts.append(_FOOTNOTE)
     failed = [r for r in records if not r.ok]
     if failed:
         parts.append(f"### Failed runs ({len(failed)} of {len(records)})")

@@ -7,13 +7,14 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.axes import Axes
 
-from missionplan.bench.table import Cell, series_label
+from missionplan.bench.table import EXTRA_SERIES, POLISHED, Cell, series_label
 from missionplan.plotting._style import get_ax
 
 __all__ = ["plot_bench_metric"]
 
-_COLOUR = {"te": "tab:red", "pe": "tab:blue", "two-stage": "tab:green"}
-_MARKER = {"te": "o", "pe": "s", "two-stage": "^"}
+_COLOUR = {"te": "tab:red", "pe": "tab:blue", "two-stage": "tab:green", POLISHED: "black"}
+_MARKER = {"te": "o", "pe": "s", "two-stage": "^", POLISHED: "D"}
+_EXTRA = {m for m, _ in EXTRA_SERIES}
 
 
 def plot_bench_metric(
@@ -30,9 +31,21 @@ def plot_bench_metric(
     pair each method with its refined version. Series are nudged apart on the x axis so
     their error bars do not overlap. ``cells`` is keyed ``(targets, method, refine)``, or
     ``(targets, method)`` for series given with ``refine=None``.
+
+    Series not in the paper (:data:`~missionplan.bench.table.EXTRA_SERIES`, the polished
+    Two-Stage run) are appended whenever ``cells`` hold them, drawn black, dotted, with
+    diamonds and an asterisked label, so every bench figure shows them beside the
+    paper's series without being mistaken for one.
     """
     ax = get_ax(ax, figsize=(7.0, 5.0))
     targets = sorted({k[0] for k in cells})
+    keyed = {k[1] for k in cells}
+    by_refine = bool(series) and series[0][1] is not None
+    series = list(series) + [
+        (m, r if by_refine else None)
+        for m, r in EXTRA_SERIES
+        if m in keyed and all(m != s for s, _ in series)
+    ]
     step = min(np.diff(targets)) if len(targets) > 1 else 1.0
     for i, (method, refine) in enumerate(series):
         keys = [(t, method) if refine is None else (t, method, refine) for t in targets]
@@ -52,7 +65,7 @@ def plot_bench_metric(
             ms=5,
             lw=1.6,
             capsize=2.5,
-            ls="--" if refine is False else "-",
+            ls=":" if method in _EXTRA else ("--" if refine is False else "-"),
             mfc="white" if refine is False else _COLOUR.get(method),
             label=series_label(method, refine),
         )

@@ -160,3 +160,16 @@ def test_needs_one_route_per_uav() -> None:
     fpg = random_fpg(0, 2, 3)
     with pytest.raises(ValueError, match="one route per UAV"):
         polish(fpg, [(0, 1, 2)], OPEN)
+
+
+def test_paper_bench_polished_row_is_the_refined_two_stage_polished() -> None:
+    """The bench's opt-in seventh run is never above its instance's refined Two-Stage run."""
+    from missionplan.bench.paper import InstanceTask, run_instance
+    from missionplan.bench.table import POLISHED
+
+    plain = run_instance(InstanceTask(4, 24))
+    rows = run_instance(InstanceTask(4, 24, polish=True))
+    assert [r.max_km for r in rows[:6]] == [r.max_km for r in plain]
+    by = {(r.method, r.refine): r for r in rows}
+    assert len(rows) == 7 and by[(POLISHED, True)].ok
+    assert by[(POLISHED, True)].max_km <= by[("two-stage", True)].max_km

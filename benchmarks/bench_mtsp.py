@@ -4,12 +4,15 @@ The "Set I" instances in ``/work/shared/benchmarks/minmax-mtsp/`` are missionpla
 problem without threats: all m UAVs start at depot node 1, tours are closed
 (``return_home=True``) and the longest tour is minimized. Each instance is solved on a
 straight-line FPG (:func:`missionplan.graph.euclidean.euclidean_fpg`, real distances) by
-TE, PE and Two-Stage, each without and with refinement (same seed), and the longest
-tour is compared with the BKS (LKH-3, from the README there): gap % = 100 (ours/BKS - 1).
+TE, PE and Two-Stage, each without and with refinement (same seed), and then the refined
+plan polished (:mod:`missionplan.refine.polish`, min-max local search, NOT in the paper);
+the longest tour of each is compared with the BKS (LKH-3, from the README there):
+gap % = 100 (ours/BKS - 1).
 
 Run: ``python benchmarks/bench_mtsp.py [--instances mtsp51 rand100] [--m 3 5 10]``.
 Prints one table row per (instance, m, method) and notes the machine. Times are wall
-clock of the assignment and of the refinement stage alone (FPG construction excluded).
+clock of the assignment, of the refinement and of the polish alone (FPG construction
+excluded).
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ import numpy as np
 from missionplan.assign import assign, route_lengths
 from missionplan.graph.euclidean import euclidean_fpg
 from missionplan.refine import refine
+from missionplan.refine.polish import polish
 from missionplan.scenario.params import PlannerParams
 
 DATA = Path("/work/shared/benchmarks/minmax-mtsp")
@@ -89,15 +93,17 @@ def main() -> None:
     print(f"# min-max mTSP, machine: {machine()}")
     print(
         f"# refinement: seed {args.seed}, max_iterations {args.max_iterations}, "
-        f"rejection window {args.rejection_window} at rate {args.rejection_rate}"
+        f"rejection window {args.rejection_window} at rate {args.rejection_rate}; "
+        "'+ polish' = refined, then min-max local search (not in the paper)"
     )
     head = (
         f"{'instance':<9} {'n':>5} {'m':>3} {'method':<9} {'BKS':>10} {'max tour':>10} "
-        f"{'gap%':>7} {'refined':>10} {'gap%':>7} {'t_asg s':>8} {'t_ref s':>8} {'acc/it':>9}"
+        f"{'gap%':>7} {'refined':>10} {'gap%':>7} {'+ polish':>10} {'gap%':>7} "
+        f"{'t_asg s':>8} {'t_ref s':>8} {'t_pol s':>8} {'acc/it':>9}"
     )
     print(head)
     print("-" * len(head))
-    gaps: dict[tuple[str, bool], list[float]] = {}
+    gaps: dict[tuple[str, str], list[float]] = {}
     for name in args.instances:
         xy = read_tsplib(DATA / f"{name}.tsp")
         for m in args.m:
@@ -119,20 +125,26 @@ def main() -> None:
                 refined, stats = refine(fpg, routes, params, np.random.default_rng(args.seed))
                 t_ref = time.perf_counter() - t0
                 after = float(route_lengths(fpg, refined, True).max())
-                gaps.setdefault((method, False), []).append(100 * (before / bks - 1))
-                gaps.setdefault((method, True), []).append(100 * (after / bks - 1))
+                t0 = time.perf_counter()
+                polished, _ = polish(fpg, refined, params)
+                t_pol = time.perf_counter() - t0
+                final = float(route_lengths(fpg, polished, True).max())
+                gaps.setdefault((method, ""), []).append(100 * (before / bks - 1))
+                gaps.setdefault((method, " + refinement"), []).append(100 * (after / bks - 1))
+                gaps.setdefault((method, " + ref. + polish"), []).append(100 * (final / bks - 1))
                 print(
                     f"{name:<9} {len(xy):>5} {m:>3} {method:<9} {bks:>10.2f} {before:>10.2f} "
                     f"{100 * (before / bks - 1):>7.1f} {after:>10.2f} "
-                    f"{100 * (after / bks - 1):>7.1f} {t_asg:>8.3f} {t_ref:>8.3f} "
+                    f"{100 * (after / bks - 1):>7.1f} {final:>10.2f} "
+                    f"{100 * (final / bks - 1):>7.1f} {t_asg:>8.3f} {t_ref:>8.3f} {t_pol:>8.3f} "
                     f"{stats['accepted']:>4}/{stats['iterations']:<4}",
                     flush=True,
                 )
 
     print("-" * len(head))
-    for (method, refined), values in gaps.items():
-        label = f"{method} + refinement" if refined else method
-        print(f"# mean gap {label:<24} {np.mean(values):6.1f} %  over {len(values)} runs")
+    for (method, stage), values in gaps.items():
+        label = method + stage
+        print(f"# mean gap {label:<26} {np.mean(values):6.1f} %  over {len(values)} runs")
 
 
 if __name__ == "__main__":

@@ -13,7 +13,8 @@ descent on the lexicographic objective (max_i λ_i, Σ_i λ_i) (rule in
   either orientation) and swap (one target each, in place).
 
 Order (decided here; the brief leaves it open). First every route is taken to a
-2-opt/or-opt local optimum (best improvement, repeated). Then *passes*: the routes are
+2-opt/or-opt local optimum (the better of the best 2-opt and the best or-opt move,
+repeated). Then *passes*: the routes are
 visited longest first (ties by UAV index) and, from each, the best improving relocate or
 swap (lowest resulting (max, Σ)) is applied, both touched routes are re-optimized
 within, and this repeats until that route offers no improving move. Visiting the longest
@@ -43,7 +44,7 @@ import numpy as np
 
 from missionplan.graph.fpg import FeasiblePathsGraph
 from missionplan.refine.polish_inter import best_between
-from missionplan.refine.polish_intra import best_or_opt, best_two_opt
+from missionplan.refine.polish_intra import best_within
 from missionplan.refine.polish_objective import improves
 from missionplan.refine.polish_paths import Move, augmented_costs, path_length
 from missionplan.scenario.params import PlannerParams
@@ -104,8 +105,7 @@ class _Search:
         """Take route ``r`` to a 2-opt / or-opt local optimum; return moves applied."""
         moves = 0
         while True:
-            args = (self.d, self.paths, self.lengths, r)
-            if not (self.apply(best_two_opt(*args)) or self.apply(best_or_opt(*args))):
+            if not self.apply(best_within(self.d, self.paths, self.lengths, r)):
                 return moves
             moves += 1
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from missionplan.refine.polish_objective import best_pair_move, others_max
+from missionplan.refine.polish_objective import REL_TOL, best_masked, others_max
 from missionplan.refine.polish_paths import Move, beats, oriented
 
 __all__ = ["best_between", "RELOCATE_MAX_CHAIN"]
@@ -77,15 +77,10 @@ def best_between(
         return None
     row = _row(d, paths, a, others)
     om = others_max(lengths, a)
-    best: Move | None = None
-    for c in range(1, RELOCATE_MAX_CHAIN + 1):
-        cand = _relocate(d, paths, lengths, a, row, om, c)
-        if cand is not None and beats(cand, best):
-            best = cand
-    cand = _swap(d, paths, lengths, a, row, om)
-    if cand is not None and beats(cand, best):
-        best = cand
-    return best
+    with np.errstate(invalid="ignore"):
+        best = _relocate(d, paths, lengths, a, row, om)
+        cand = _swap(d, paths, lengths, a, row, om)
+    return cand if cand is not None and beats(cand, best) else best
 
 
 def _relocate(
@@ -95,46 +90,77 @@ def _relocate(
     a: int,
     row: _Row,
     om: np.ndarray,
-    c: int,
 ) -> Move | None:
-    """Chains ``P_a[i .. i+c-1]`` into every leg of the other routes, either orientation."""
+    """Chains ``P_a[i .. i+c-1]`` (c ≤ 2) into every leg of the other routes, either way.
+
+    The candidates of every chain length are stacked row-wise into one array, so one
+    selection picks the best of all (ties: shorter chain, then earlier position).
+    Necessary test before the exact objective: the receiving route stays at most the
+    current max, and the total falls unless the untouched routes are all below the max.
+    """
     p = paths[a]
     k = len(p) - 2
-    if k < c:
-        return None
-    i = np.arange(1, k - c + 2)
-    inner = np.zeros(len(i))
-    for s in range(c - 1):
-        inner += d[p[i + s], p[i + s + 1]]
     x = row.x
     to = row.route[:-1]
-    with np.errstate(invalid="ignore"):
-        gain = d[p[i - 1], p[i]] + inner + d[p[i + c - 1], p[i + c]] - d[p[i - 1], p[i + c]]
-        ins = x[1 : k - c + 2, :-1] + x[c : k + 1, 1:]
+    chains = range(1, min(RELOCATE_MAX_CHAIN, k) + 1)
+    sizes = [k - c + 1 for c in chains]
+    ins = np.empty((sum(sizes), len(to)))
+    gain = np.empty(sum(sizes))
+    off = 0
+    for c, n in zip(chains, sizes, strict=True):
+        i = np.arange(1, k - c + 2)
+        inner = np.zeros(n)
+        for s in range(c - 1):
+            inner += d[p[i + s], p[i + s + 1]]
+        gain[off : off + n] = (
+            d[p[i - 1], p[i]] + inner + d[p[i + c - 1], p[i + c]] - d[p[i - 1], p[i + c]]
+        )
+        block = ins[off : off + n]
+        np.add(x[1 : k - c + 2, :-1], x[c : k + 1, 1:], out=block)
         if c > 1:
-            np.minimum(ins, x[c : k + 1, :-1] + x[1 : k - c + 2, 1:], out=ins)
-        ins += np.where(row.leg, -row.base, np.nan)[None, :]
-        ins += inner[:, None]
-        new_a = (lengths[a] - gain)[:, None]
-        new_b = ins + lengths[to][None, :]
-        delta = ins - gain[:, None]
+            np.minimum(block, x[c : k + 1, :-1] + x[1 : k - c + 2, 1:], out=block)
+            block += inner[:, None]
+        off += n
+    ins += np.where(row.leg, -row.base, np.nan)[None, :]
     m_old, s_old = float(lengths.max()), float(lengths.sum())
-    flat = best_pair_move(new_a, new_b, om[to][None, :], delta, m_old, s_old)
+    len_to, om_to = lengths[to], om[to]
+    maybe = ins <= (m_old - len_to + REL_TOL * m_old)[None, :]
+    low = om_to < m_old
+    if not low.all():
+        maybe &= (ins < gain[:, None]) | low[None, :]
+
+    def evaluate(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        add, g = ins[rows, cols], gain[rows]
+        m_new = np.maximum(np.maximum(lengths[a] - g, len_to[cols] + add), om_to[cols])
+        return m_new, s_old + (add - g)
+
+    flat = best_masked(maybe, evaluate, m_old, s_old)
     if flat is None:
         return None
     r, col = (int(v) for v in np.unravel_index(flat, ins.shape))
-    start, b, j = r + 1, int(row.route[col]), int(row.pos[col])
+    c, start = _chain_at(sizes, r)
+    b, j = int(row.route[col]), int(row.pos[col])
     pb = paths[b]
     chain = oriented(d, p[start : start + c], int(pb[j]), int(pb[j + 1]))
+    m_new, s_new = evaluate(np.array([r]), np.array([col]))
     return Move(
         "relocate",
-        max(float(new_a[r, 0]), float(new_b[r, col]), float(om[b])),
-        s_old + float(delta[r, col]),
+        float(m_new[0]),
+        float(s_new[0]),
         {
             a: np.concatenate((p[:start], p[start + c :])),
             b: np.concatenate((pb[: j + 1], chain, pb[j + 1 :])),
         },
     )
+
+
+def _chain_at(sizes: list[int], r: int) -> tuple[int, int]:
+    """(chain length, start position in the route) of stacked candidate row ``r``."""
+    for c, n in enumerate(sizes, start=1):
+        if r < n:
+            return c, r + 1
+        r -= n
+    raise IndexError(r)
 
 
 def _swap(
@@ -145,7 +171,10 @@ def _swap(
     row: _Row,
     om: np.ndarray,
 ) -> Move | None:
-    """Target ``P_a[i]`` and a target of another route take each other's place."""
+    """Target ``P_a[i]`` and a target of another route take each other's place.
+
+    Same necessary test as :func:`_relocate`, on both routes, before the exact objective.
+    """
     p = paths[a]
     k = len(p) - 2
     if len(row.nodes) < 3:
@@ -155,21 +184,30 @@ def _swap(
     old_a = d[p[:-2], p[1:-1]] + d[p[1:-1], p[2:]]
     old_b = row.base[:-1] + row.base[1:]
     to = row.route[1:-1]
-    with np.errstate(invalid="ignore"):
-        da = x[:k, 1:-1] + x[2 : k + 2, 1:-1]
-        da -= old_a[:, None]
-        db = x[1 : k + 1, :-2] + x[1 : k + 1, 2:]
-        db += np.where(target, -old_b, np.nan)[None, :]
-        new_a = lengths[a] + da
-        new_b = db + lengths[to][None, :]
-        delta = da + db
+    da = x[:k, 1:-1] + x[2 : k + 2, 1:-1]
+    da -= old_a[:, None]
+    db = x[1 : k + 1, :-2] + x[1 : k + 1, 2:]
+    db += np.where(target, -old_b, np.nan)[None, :]
     m_old, s_old = float(lengths.max()), float(lengths.sum())
-    flat = best_pair_move(new_a, new_b, om[to][None, :], delta, m_old, s_old)
+    slack = REL_TOL * m_old
+    len_to, om_to = lengths[to], om[to]
+    maybe = db <= (m_old - len_to + slack)[None, :]
+    maybe &= da <= m_old - lengths[a] + slack
+    low = om_to < m_old
+    if not low.all():
+        maybe &= (da + db < 0) | low[None, :]
+
+    def evaluate(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        ea, eb = da[rows, cols], db[rows, cols]
+        m_new = np.maximum(np.maximum(lengths[a] + ea, len_to[cols] + eb), om_to[cols])
+        return m_new, s_old + (ea + eb)
+
+    flat = best_masked(maybe, evaluate, m_old, s_old)
     if flat is None:
         return None
-    r, col = (int(v) for v in np.unravel_index(flat, delta.shape))
+    r, col = (int(v) for v in np.unravel_index(flat, da.shape))
     b, j = int(row.route[col + 1]), int(row.pos[col + 1])
     new_pa, new_pb = p.copy(), paths[b].copy()
     new_pa[r + 1], new_pb[j] = paths[b][j], p[r + 1]
-    m_new = max(float(new_a[r, col]), float(new_b[r, col]), float(om[b]))
-    return Move("swap", m_new, s_old + float(delta[r, col]), {a: new_pa, b: new_pb})
+    m_new, s_new = evaluate(np.array([r]), np.array([col]))
+    return Move("swap", float(m_new[0]), float(s_new[0]), {a: new_pa, b: new_pb})

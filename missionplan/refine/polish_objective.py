@@ -15,9 +15,11 @@ FPG leg) compare false and are never accepted.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
-__all__ = ["REL_TOL", "improves", "others_max", "best_candidate", "best_pair_move"]
+__all__ = ["REL_TOL", "improves", "others_max", "best_candidate", "best_masked"]
 
 REL_TOL = 1e-9
 """Relative improvement a move must make on max λ (or, at equal max, on Σ λ)."""
@@ -68,36 +70,24 @@ def best_candidate(mask: np.ndarray, m_new: np.ndarray, s_new: np.ndarray) -> in
     return int(np.argmin(ss))
 
 
-def best_pair_move(
-    new_a: np.ndarray,
-    new_b: np.ndarray,
-    om: np.ndarray,
-    delta: np.ndarray,
+def best_masked(
+    maybe: np.ndarray,
+    evaluate: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]],
     m_old: float,
     s_old: float,
 ) -> int | None:
-    """Best improving move changing two routes, as a flat index into ``delta``'s shape.
+    """Best improving candidate among those ``maybe`` admits, as a flat index.
 
-    ``new_a`` / ``new_b`` are the two routes' λ after each candidate, ``om`` the max λ
-    of the untouched routes and ``delta`` the change of Σ λ (all broadcast to one 2-D
-    shape). A cheap necessary test runs on the full array first — both new lengths at
-    most the current max, and the sum falling unless the untouched routes sit below the
-    max — and :func:`improves` / :func:`best_candidate` then run on the few survivors
-    only. The result is the same as running them on everything.
+    ``maybe`` is a cheap 2-D necessary test computed on every candidate (a superset of
+    the improving ones: e.g. "the receiving route stays at most the current max");
+    ``evaluate(rows, cols)`` returns the exact (max λ, Σ λ) of just the survivors, on
+    which :func:`improves` and :func:`best_candidate` decide. Same answer as evaluating
+    everything, for a fraction of the array work.
     """
-    shape = np.broadcast_shapes(new_a.shape, new_b.shape, om.shape, delta.shape)
-    with np.errstate(invalid="ignore"):
-        maybe = (new_b <= m_old) & (new_a <= m_old) & ((delta < 0) | (om < m_old))
-    idx = np.flatnonzero(np.broadcast_to(maybe, shape))
+    idx = np.flatnonzero(maybe)
     if idx.size == 0:
         return None
-    pick = np.unravel_index(idx, shape)
-
-    def at(v: np.ndarray) -> np.ndarray:
-        return np.broadcast_to(v, shape)[pick]
-
-    with np.errstate(invalid="ignore"):
-        m_new = np.maximum(np.maximum(at(new_a), at(new_b)), at(om))
-        s_new = s_old + at(delta)
+    rows, cols = np.unravel_index(idx, maybe.shape)
+    m_new, s_new = evaluate(rows, cols)
     k = best_candidate(improves(m_old, s_old, m_new, s_new), m_new, s_new)
     return None if k is None else int(idx[k])

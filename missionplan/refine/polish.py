@@ -13,27 +13,32 @@ descent on the lexicographic objective (max_i λ_i, Σ_i λ_i) (rule in
   either orientation) and swap (one target each, in place).
 
 Order (decided here; the brief leaves it open). First every route is taken to a
-2-opt/or-opt local optimum (the better of the best 2-opt and the best or-opt move,
-repeated). Then *passes*: the routes are
-visited longest first (ties by UAV index) and, from each, the best improving relocate or
-swap (lowest resulting (max, Σ)) is applied, both touched routes are re-optimized
-within, and this repeats until that route offers no improving move. Visiting the longest
-route first puts the effort where the objective is; the other routes are still visited
-because a move that shortens the total without raising the max is an improvement too
-(and frees room for the next max-lowering move). Passes repeat until one applies no
-move; passes may skip pairs of routes that cannot have gained a move (see
-``_Search.improve_from``), and the last pass is always exhaustive, so the result is a
-local optimum for all four neighbourhoods and polishing it again changes nothing.
+within-route local optimum: the better of its best 2-opt and best or-opt move, applied
+and repeated. Then *passes*: the routes are visited longest first (ties by UAV index)
+and, from each, the best improving relocate or swap (lowest resulting (max, Σ)) is
+applied, both touched routes are re-optimized within, and this repeats until that route
+offers no improving move. Visiting the longest route first puts the effort where the
+objective is; the other routes are still visited because a move that shortens the total
+without raising the max is an improvement too (and frees room for the next max-lowering
+move). Passes repeat until one applies no move. A pass may skip pairs of routes that
+cannot have gained a move since they were last looked at (``_Search.improve_from``);
+the last pass is always exhaustive, so the result is a local optimum for all four
+neighbourhoods and polishing it again changes nothing.
 
-Cap: at most :data:`MAX_PASSES` passes (every accepted move strictly lowers the
-objective, so the search ends anyway; the cap only bounds pathological inputs and is
-reported as ``stats["capped"] = 1``). ``PlannerParams.max_iterations`` is the refinement's
+Cap: at most :data:`MAX_PASSES` passes. Every accepted move strictly lowers the
+objective, so the search ends anyway; the cap is a safety bound, far above what real
+instances need (53 passes at 1000 targets / 50 UAVs), and hitting it is reported as
+``stats["capped"] = 1``. ``PlannerParams.max_iterations`` is the refinement's
 cap and is deliberately not reused.
 
 Safety: each chosen move's routes are re-summed exactly and the move is kept only if the
 re-summed objective still improves, so rounding can never lengthen the longest route.
 A leg of infinite cost (disconnected FPG nodes) makes a candidate NaN/``inf`` and it is
 never accepted; a route that already contains such a leg is left with it. No randomness.
+
+Speed: candidate scoring is numpy over all positions (and, between routes, over all other
+routes at once); measured on the shared 2-core machine, see the bench scripts' tables:
+about 35 ms at 48 targets / 8 UAVs, 0.25 s at 300 / 20 and 4.7 s at 1000 / 50.
 """
 
 from __future__ import annotations
@@ -51,7 +56,7 @@ from missionplan.scenario.params import PlannerParams
 
 __all__ = ["polish", "MAX_PASSES", "STAT_KEYS"]
 
-MAX_PASSES = 100
+MAX_PASSES = 1000
 """Upper bound on passes (see the module docstring)."""
 
 STAT_KEYS: tuple[str, ...] = ("passes", "two_opt", "or_opt", "relocate", "swap", "capped")

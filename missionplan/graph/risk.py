@@ -4,12 +4,29 @@ Eq. (2) samples each edge at the fractions 1/6, 1/2 and 5/6 of its length from `
 
     r_pq = l_pq · Σ_j w_j (d_{1/6,pq,j}^-4 + d_{1/2,pq,j}^-4 + d_{5/6,pq,j}^-4)
 
-``w_j`` is :attr:`Threat.weight` (the paper's equally lethal threats are ``w_j = 1``). It is
-evaluated for all edges × all threats with numpy, in chunks of edges so the temporary
-arrays stay near ``CHUNK_ELEMENTS`` floats (half a megabyte: cache-sized chunks measured
-4× faster than 16 MB ones, and 5,000 threats × 15,000 edges never need more memory than
-one chunk). Distances are computed from coordinate differences, not from the
-``|p|² + |t|² - 2p·t`` expansion, so nearby threats keep full precision.
+``w_j`` is :attr:`Threat.weight` (the paper's equally lethal threats are ``w_j = 1``).
+
+Two evaluation paths, chosen by the number of (weighted) threats:
+
+* below ``FARFIELD_MIN_THREATS`` the sum is exact over all edges × all threats with numpy,
+  in chunks of edges so the temporary arrays stay near ``CHUNK_ELEMENTS`` floats (half a
+  megabyte: cache-sized chunks measured 4× faster than 16 MB ones). Distances are
+  computed from coordinate differences, not from the ``|p|² + |t|² - 2p·t`` expansion, so
+  nearby threats keep full precision.
+* from ``FARFIELD_MIN_THREATS`` on, the three point sums of every edge come from
+  :func:`missionplan.graph.farfield.kernel_sums`: a dual-tree fast multipole method (exact
+  near field, certified multipole far field) that grows about ``(E + N_D) log(E + N_D)``
+  instead of ``E · N_D``. Each point sum is certified to a relative error of at most
+  ``RISK_RTOL`` = 1e-6; the edge risk is a positive sum of three of them times ``l_pq``, so
+  its relative error is at most 1e-6 too. The REG threshold θ_r (step 4) is a quantile of
+  these risks: a 1e-6 relative change can only move an edge across θ_r when its risk is
+  within 1e-6 of θ_r, which no planning decision depends on.
+
+The crossover (2,000 threats) was measured with ``benchmarks/bench_planner.py`` on AWG
+edges of random 40 km instances: at 1,000 threats the exact path is about 2× faster, at
+2,000 both take the same time, at 4,000 the fast path is 1.5×, at 8,000 3×, at 16,000 6×
+faster. Both paths are deterministic and need bounded memory (no temporary grows with
+E · N_D).
 
 Keep-out (our extension): a threat with ``radius > 0`` forbids any edge whose segment comes
 strictly closer than ``radius`` to it (exact segment-point distance); a tangent edge is
@@ -22,12 +39,22 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from missionplan.graph.farfield import kernel_sums
 from missionplan.graph.geometry import segment_point_distance
 
-__all__ = ["SAMPLE_FRACTIONS", "CHUNK_ELEMENTS", "edge_risk", "keepout_pairs"]
+__all__ = [
+    "SAMPLE_FRACTIONS",
+    "CHUNK_ELEMENTS",
+    "FARFIELD_MIN_THREATS",
+    "RISK_RTOL",
+    "edge_risk",
+    "keepout_pairs",
+]
 
 SAMPLE_FRACTIONS: tuple[float, float, float] = (1.0 / 6.0, 0.5, 5.0 / 6.0)
 CHUNK_ELEMENTS = 65_536
+FARFIELD_MIN_THREATS = 2_000
+RISK_RTOL = 1e-6
 
 
 def edge_risk(
@@ -51,7 +78,9 @@ def edge_risk(
     -------
     numpy.ndarray
         (E,) risks in m⁻³; ``inf`` where a sample point sits exactly on a weighted threat;
-        ``0`` for zero-length edges and when there are no (weighted) threats.
+        ``0`` for zero-length edges and when there are no (weighted) threats. Exact below
+        ``FARFIELD_MIN_THREATS`` weighted threats, else within relative error ``RISK_RTOL``
+        of the exact sum (module docstring).
     """
     a = np.asarray(a, dtype=float).reshape(-1, 2)
     b = np.asarray(b, dtype=float).reshape(-1, 2)
@@ -60,9 +89,22 @@ def edge_risk(
     t, w = t[w > 0.0], w[w > 0.0]
     d = b - a
     length = np.hypot(d[:, 0], d[:, 1])
-    out = np.zeros(len(a))
     if len(t) == 0 or len(a) == 0:
-        return out
+        return np.zeros(len(a))
+    if len(t) >= FARFIELD_MIN_THREATS:
+        f = np.asarray(SAMPLE_FRACTIONS)
+        pts = (a[:, None, :] + f[None, :, None] * d[:, None, :]).reshape(-1, 2)
+        out = kernel_sums(pts, t, w, RISK_RTOL).reshape(-1, 3).sum(axis=1)
+    else:
+        out = _exact_point_sums(a, d, t, w)
+    with np.errstate(invalid="ignore"):
+        r = length * out
+    return np.where(length > 0.0, r, 0.0)
+
+
+def _exact_point_sums(a: np.ndarray, d: np.ndarray, t: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Σ over the three sample points of Σ_j w_j / d⁴, all edges × all threats, chunked."""
+    out = np.zeros(len(a))
     f = np.asarray(SAMPLE_FRACTIONS)
     step = max(1, CHUNK_ELEMENTS // (3 * len(t)))
     tx, ty = t[:, 0], t[:, 1]
@@ -74,11 +116,8 @@ def edge_risk(
         d2 = (px - tx) ** 2 + (py - ty) ** 2  # (3c, N_D)
         with np.errstate(divide="ignore"):
             inv = 1.0 / (d2 * d2)
-        s = (inv @ w).reshape(-1, 3).sum(axis=1)
-        out[lo:hi] = s
-    with np.errstate(invalid="ignore"):
-        r = length * out
-    return np.where(length > 0.0, r, 0.0)
+        out[lo:hi] = (inv @ w).reshape(-1, 3).sum(axis=1)
+    return out
 
 
 def keepout_pairs(

@@ -78,6 +78,7 @@ __all__ = [
     "DIRECT_MAX",
     "ROUNDS",
     "CHUNK_PAIRS",
+    "M2L_CHUNK",
     "kernel_sums",
     "kernel_sums_exact",
 ]
@@ -90,12 +91,17 @@ ACCEPT_FRACTION = 0.25
 DIRECT_MAX = 256
 ROUNDS = 3
 CHUNK_PAIRS = 1 << 18
+M2L_CHUNK = 128  # pairs per M2L batch: keeps each BLAS call single-threaded (see _locals)
 _DEPTH = 24  # Morton bits per axis: cells down to 2^-24 of the box, duplicates stop there
 
 
 @dataclass(frozen=True, eq=False)
 class _Tree:
     """An adaptive quadtree over ``xy[perm]``; node ``i`` holds sorted items ``start:stop``.
+
+    ``xy`` are the sorted normalised coordinates (unit box) used by the expansions, ``raw``
+    the same items in metres, used by the exact P2P sums so that near threats keep the
+    precision of the caller's coordinates.
 
     ``level[i]`` increases with ``i`` (nodes are stored level by level), ``child`` is
     ``-1`` where a quadrant is empty, ``parent[0] == -1``.
@@ -110,6 +116,7 @@ class _Tree:
     child: np.ndarray
     center: np.ndarray
     radius: np.ndarray
+    raw: np.ndarray
 
     @property
     def leaf(self) -> np.ndarray:
@@ -146,8 +153,8 @@ def _segment_reduce(
     return ufunc.reduceat(values, np.cumsum(counts) - counts, axis=0)
 
 
-def _build_tree(xy: np.ndarray, leaf_size: int) -> _Tree:
-    """Split nodes with more than ``leaf_size`` items into quadrants (xy in [0, 1)²)."""
+def _build_tree(xy: np.ndarray, leaf_size: int, raw: np.ndarray) -> _Tree:
+    """Split nodes with more than ``leaf_size`` items into quadrants (xy in [0, 1]²)."""
     cells = np.clip((xy * (1 << _DEPTH)).astype(np.int64), 0, (1 << _DEPTH) - 1)
     codes = _spread(cells[:, 0]) | (_spread(cells[:, 1]) << np.uint64(1))
     perm = np.argsort(codes, kind="stable")
@@ -196,6 +203,7 @@ def _build_tree(xy: np.ndarray, leaf_size: int) -> _Tree:
         child=np.vstack(child),
         center=center,
         radius=radius,
+        raw=raw[perm],
     )
 
 
@@ -339,13 +347,18 @@ def _m2l(
 def _locals(
     tt: _Tree, st: _Tree, moments: np.ndarray, acc_t: np.ndarray, acc_s: np.ndarray, p: int
 ) -> np.ndarray:
-    """Local expansions of every target node: M2L of the accepted pairs, then L2L down."""
+    """Local expansions of every target node: M2L of the accepted pairs, then L2L down.
+
+    M2L runs in batches of ``M2L_CHUNK`` pairs: small enough that OpenBLAS does not
+    thread the products (on a shared 2-core machine threaded calls measured 2× slower),
+    large enough that numpy's per-call overhead stays below 10 %.
+    """
     k1 = p + 1
     local = np.zeros((len(tt.start), k1, k1), dtype=complex)
     moments_t = np.ascontiguousarray(moments.transpose(1, 0, 2))
     order = np.argsort(acc_t, kind="stable")
     acc_t, acc_s = acc_t[order], acc_s[order]
-    for sl in _chunks(len(acc_t), max(1, CHUNK_PAIRS // (k1 * k1))):
+    for sl in _chunks(len(acc_t), M2L_CHUNK):
         t, s = acc_t[sl], acc_s[sl]
         contrib = _m2l(tt, st, moments_t, t, s, p)
         first = np.flatnonzero(np.r_[True, t[1:] != t[:-1]])
@@ -391,7 +404,9 @@ def _evaluate_locals(tt: _Tree, local: np.ndarray, p: int) -> np.ndarray:
 def _near(
     tt: _Tree, st: _Tree, w_sorted: np.ndarray, near_t: np.ndarray, near_s: np.ndarray
 ) -> np.ndarray:
-    """P2P: exact sums of the pairs summed directly (small, or leaves not accepted).
+    """P2P: exact sums (in m⁻⁴, from the raw coordinates) of the pairs summed directly.
+
+    Those are the cheap pairs and the leaf pairs that were not accepted.
 
     The threats of each target leaf's exact pairs are gathered into one padded row (pad:
     weight 0 far away), leaves sorted by row length, and each chunk of leaves is one dense
@@ -424,7 +439,7 @@ def _near(
     flat = np.argsort(rank[row], kind="stable")
     rrow, col, thr = rank[row][flat], col[flat], thr[flat]
     row_end = np.cumsum(n_thr[by_len])
-    sx = np.vstack([st.xy, [[1e75, 1e75]]])
+    sx = np.vstack([st.raw, [[1e70, 1e70]]])
     sw = np.append(w_sorted, 0.0)
     b_sorted, m_sorted, p_sorted = bucket[by_len], n_thr[by_len], n_pts[by_len]
     lo = 0
@@ -445,8 +460,8 @@ def _near(
         chunk = leaves[by_len[lo:hi]]
         pmask = np.arange(width)[None, :] < p_sorted[lo:hi, None]
         pidx = np.where(pmask, tt.start[chunk][:, None] + np.arange(width)[None, :], 0)
-        d2 = tt.xy[pidx, 0][:, :, None] - sx[idx, 0][:, None, :]
-        dy = tt.xy[pidx, 1][:, :, None] - sx[idx, 1][:, None, :]
+        d2 = tt.raw[pidx, 0][:, :, None] - sx[idx, 0][:, None, :]
+        dy = tt.raw[pidx, 1][:, :, None] - sx[idx, 1][:, None, :]
         d2 *= d2
         dy *= dy
         d2 += dy
@@ -521,7 +536,7 @@ def kernel_sums(
     lo = np.minimum(xs.min(axis=0), t.min(axis=0))
     extent = float(np.max(np.maximum(xs.max(axis=0), t.max(axis=0)) - lo))
     scale = extent if extent > 0.0 else 1.0
-    st = _build_tree((t - lo) / scale, SOURCE_LEAF)
+    st = _build_tree((t - lo) / scale, SOURCE_LEAF, t)
     w_sorted = w[st.perm]
     s_items, s_owner = _segments(st.start, st.stop)
     node_w = np.bincount(s_owner, weights=w_sorted[s_items], minlength=len(st.start))
@@ -533,7 +548,10 @@ def kernel_sums(
     kappa = ACCEPT_FRACTION
     for _ in range(ROUNDS):
         vals, ok = _certified_round(
-            xn[pending], s_low_n[pending], st, w_sorted, moments, node_w, kappa * eps, eps, order
+            (xn[pending], xs[pending], s_low_n[pending]),
+            (st, w_sorted, moments, node_w),
+            (kappa * eps, eps, scale**4),
+            order,
         )
         res[pending[ok]] = vals[ok]
         pending = pending[~ok]
@@ -541,34 +559,36 @@ def kernel_sums(
             break
         kappa /= 8.0
     if len(pending):
-        res[pending] = kernel_sums_exact(xn[pending], st.xy, w_sorted)
+        res[pending] = kernel_sums_exact(xs[pending], t, w) * scale**4
     out[live] = res / scale**4
     return out
 
 
 def _certified_round(
-    xn: np.ndarray,
-    s_low: np.ndarray,
-    st: _Tree,
-    w_sorted: np.ndarray,
-    moments: np.ndarray,
-    node_w: np.ndarray,
-    allowed_rel: float,
-    eps: float,
+    targets: tuple[np.ndarray, np.ndarray, np.ndarray],
+    sources: tuple[_Tree, np.ndarray, np.ndarray, np.ndarray],
+    tolerances: tuple[float, float, float],
     p: int,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """One FMM pass over points ``xn`` (normalised frame): sums and the certified mask.
+    """One FMM pass over some points: their sums (normalised frame) and the certified mask.
 
-    Pairs are accepted when their bound is at most ``allowed_rel · S_min(T)``; a point is
+    ``targets`` = (normalised points, the same in metres, lower bounds of S normalised);
+    ``sources`` = (source tree, its sorted weights, moments, node weights);
+    ``tolerances`` = (allowed bound per pair relative to S_min, ε, scale⁴).
+    Pairs are accepted when their bound is at most ``allowed · S_min(T)``; a point is
     certified when the summed bounds ``B`` of its accepted pairs satisfy
-    ``B ≤ eps · (Ŝ - B)`` (``Ŝ - B ≤ S``, so its relative error is at most ``eps``).
+    ``B ≤ ε · (Ŝ - B)`` (``Ŝ - B ≤ S``, so its relative error is at most ``ε``).
     """
-    tt = _build_tree(xn, TARGET_LEAF)
+    xn, raw, s_low = targets
+    st, w_sorted, moments, node_w = sources
+    allowed_rel, eps, scale4 = tolerances
+    tt = _build_tree(xn, TARGET_LEAF, raw)
     items, _ = _segments(tt.start, tt.stop)
     s_min = _segment_reduce(np.minimum, s_low[tt.perm][items], tt.start, tt.stop)
     acc_t, acc_s, acc_e, near_t, near_s = _traverse(tt, st, allowed_rel * s_min, node_w, p)
     local = _locals(tt, st, moments, acc_t, acc_s, p)
-    s_sorted = _evaluate_locals(tt, local, p) + _near(tt, st, w_sorted, near_t, near_s)
+    near = _near(tt, st, w_sorted, near_t, near_s) * scale4
+    s_sorted = _evaluate_locals(tt, local, p) + near
     items, leaf = _leaf_items(tt)
     bound = np.zeros(len(tt.xy))
     bound[items] = _down_sums(tt, acc_t, acc_e)[leaf]

@@ -156,3 +156,13 @@ def test_empty_inputs() -> None:
     """No points gives an empty result; no threats gives zeros."""
     assert kernel_sums(np.zeros((0, 2)), np.ones((3, 2)), np.ones(3)).shape == (0,)
     assert kernel_sums(np.ones((2, 2)), np.zeros((0, 2)), np.zeros(0)).tolist() == [0.0, 0.0]
+
+
+def test_near_threats_keep_the_precision_of_the_metres(tiny_leaves) -> None:
+    """Points 10 µm from threats in a 40 km frame are summed from metres, not the unit box."""
+    rng = np.random.default_rng(4)
+    t = rng.uniform(0.0, 40_000.0, (200, 2))
+    x = t[:50] + np.array([1e-5, 0.0])
+    s = kernel_sums(x, t, np.ones(200))
+    exact = kernel_sums_exact(x, t, np.ones(200))
+    assert np.all(np.abs(s - exact) <= 1e-9 * exact)

@@ -62,7 +62,7 @@ class RunRecord:
 
 
 RUN_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(RunRecord))
-_METHOD_ORDER = {"te": 0, "pe": 1, "two-stage": 2}
+_METHOD_ORDER = {"te": 0, "pe": 1, "two-stage": 2, "two-stage+polish": 3}
 
 
 def sort_key(r: RunRecord) -> tuple[int, int, int, bool]:

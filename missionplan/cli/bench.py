@@ -68,11 +68,23 @@ def bench() -> None:
     show_default=True,
     help="Output folder.",
 )
+@click.option(
+    "--paper-only",
+    is_flag=True,
+    help="Only the paper's six runs (no Two-Stage + ref. + polish row).",
+)
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def paper_cmd(
-    seeds: int, targets_text: str, distances: str, jobs: int | None, outdir: Path, quiet: bool
+    seeds: int,
+    targets_text: str,
+    distances: str,
+    jobs: int | None,
+    outdir: Path,
+    paper_only: bool,
+    quiet: bool,
 ) -> None:
-    """Reproduce §2: TE, PE and Two-Stage, each with and without refinement.
+    """Reproduce §2: TE, PE and Two-Stage, each with and without refinement, plus
+    Two-Stage + ref. + polish (not in the paper; --paper-only leaves it out).
 
     Writes runs.csv (one row per run, failures included with their error), table.md
     (means ± std) and the three figures fig_1_2 / fig_1_3 / fig_1_4 into OUT.
@@ -96,6 +108,7 @@ def paper_cmd(
             distances,  # type: ignore[arg-type]
             jobs=jobs,
             on_done=lambda _t: bar.update(1),
+            polish=not paper_only,
         )
     wall = time.perf_counter() - t0
     failed = sum(not r.ok for r in records)

@@ -28,14 +28,36 @@ def test_two_seed_paper_bench_writes_all_files(tmp_path: Path) -> None:
     assert sorted(p.name for p in out.iterdir()) == sorted(PAPER_FILES)
     with (out / "runs.csv").open() as fh:
         rows = list(csv.DictReader(fh))
-    assert tuple(rows[0]) == RUN_COLUMNS and len(rows) == 2 * 2 * 6
+    assert tuple(rows[0]) == RUN_COLUMNS and len(rows) == 2 * 2 * 7
     assert {r["status"] for r in rows} == {"ok"}
+    assert sum(r["method"] == "two-stage+polish" for r in rows) == 2 * 2
     table = (out / "table.md").read_text()
     assert "Fig. 1.2" in table and "| 16 |" in table and "CPUs" in table
     for name in PAPER_FILES[2:]:
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
         assert mpimg.imread(out / name).ndim == 3
-    assert "24 runs (0 failed)" in r.output
+    assert "28 runs (0 failed)" in r.output
+
+
+def test_paper_only_leaves_out_the_polished_run(tmp_path: Path) -> None:
+    """--paper-only gives exactly the paper's six runs per instance."""
+    out = tmp_path / "pb"
+    r = _run(
+        "bench",
+        "paper",
+        "--seeds",
+        "1",
+        "--targets",
+        "8",
+        "--jobs",
+        "1",
+        "--paper-only",
+        "--out",
+        str(out),
+    )
+    assert r.exit_code == 0, r.output
+    rows = list(csv.DictReader((out / "runs.csv").open()))
+    assert sorted({x["method"] for x in rows}) == ["pe", "te", "two-stage"] and len(rows) == 6
 
 
 def test_failures_show_in_csv_and_table(tmp_path: Path, monkeypatch) -> None:
@@ -51,8 +73,8 @@ def test_failures_show_in_csv_and_table(tmp_path: Path, monkeypatch) -> None:
     rows = list(csv.DictReader((out / "runs.csv").open()))
     assert {x["status"] for x in rows} == {"error"}
     assert "assignment exploded" in rows[0]["error"]
-    assert "### Failed runs (6 of 6)" in (out / "table.md").read_text()
-    assert "6 failed" in r.output
+    assert "### Failed runs (7 of 7)" in (out / "table.md").read_text()
+    assert "7 failed" in r.output
 
 
 def test_bad_target_list_exits_2(tmp_path: Path) -> None:

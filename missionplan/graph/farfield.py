@@ -50,10 +50,12 @@ eq. (2) risk is a positive sum of three point sums, so it inherits the relative 
 The REG threshold θ_r is a quantile of these risks: a 1e-6 relative error can only move
 an edge across θ_r when its risk is within 1e-6 of θ_r, which is harmless.
 
-Measured (``benchmarks/bench_planner.py``; one core; AWG sample points of random 40 km
-instances): actual errors ~1e-8, time ~linear in N_D (1,000 → 16,000 threats:
-0.2 → 2.4 s, exact 0.1 → 15 s). ``p = ORDER = 8``, leaf sizes, ``κ`` and ``DIRECT_MAX``
-were tuned on these runs.
+Measured (one core, process time, the three eq. (2) points of every AWG edge of
+``random_instance(0, n_targets=48, n_threats=n)``; exact all-pairs sum in brackets):
+n = 500: 0.045 s (0.043), 1,000: 0.10 (0.15), 2,000: 0.21 (0.34), 4,000: 0.42 (0.97),
+8,000: 0.91 (~4); largest relative error seen 2e-8. ``ORDER = 8``, the leaf sizes,
+``KNN``, ``ACCEPT_FRACTION`` and ``DIRECT_MAX`` were tuned on these runs (each within
+~15 % of the others nearby).
 
 Points on a threat (``S = ∞``) get ``∞`` without entering the trees. Everything is
 deterministic (no randomness; fixed summation order for fixed inputs) and memory is
@@ -84,11 +86,11 @@ __all__ = [
 ]
 
 ORDER = 8
-SOURCE_LEAF = 16
-TARGET_LEAF = 64
-KNN = 8
+SOURCE_LEAF = 32
+TARGET_LEAF = 128
+KNN = 2
 ACCEPT_FRACTION = 0.25
-DIRECT_MAX = 256
+DIRECT_MAX = 512
 ROUNDS = 3
 CHUNK_PAIRS = 1 << 18
 M2L_CHUNK = 128  # pairs per M2L batch: keeps each BLAS call single-threaded (see _locals)

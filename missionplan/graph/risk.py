@@ -22,11 +22,11 @@ Two evaluation paths, chosen by the number of (weighted) threats:
   these risks: a 1e-6 relative change can only move an edge across θ_r when its risk is
   within 1e-6 of θ_r, which no planning decision depends on.
 
-The crossover (2,000 threats) was measured with ``benchmarks/bench_planner.py`` on AWG
-edges of random 40 km instances: at 1,000 threats the exact path is about 2× faster, at
-2,000 both take the same time, at 4,000 the fast path is 1.5×, at 8,000 3×, at 16,000 6×
-faster. Both paths are deterministic and need bounded memory (no temporary grows with
-E · N_D).
+The crossover (1,000 threats) was measured on the AWG sample points of random 40 km
+instances (one core): at 500 threats both paths take the same time, at 1,000 the fast path
+is 1.5× faster, at 2,000 1.6×, at 4,000 2.3×, at 8,000 4×. Below 1,000 the gain would be
+under 1.5×, so the exact (bit-reproducible against the formula) path is kept there. Both
+paths are deterministic and need bounded memory (no temporary grows with E · N_D).
 
 Keep-out (our extension): a threat with ``radius > 0`` forbids any edge whose segment comes
 strictly closer than ``radius`` to it (exact segment-point distance); a tangent edge is
@@ -53,7 +53,7 @@ __all__ = [
 
 SAMPLE_FRACTIONS: tuple[float, float, float] = (1.0 / 6.0, 0.5, 5.0 / 6.0)
 CHUNK_ELEMENTS = 65_536
-FARFIELD_MIN_THREATS = 2_000
+FARFIELD_MIN_THREATS = 1_000
 RISK_RTOL = 1e-6
 
 

@@ -22,11 +22,12 @@ Two evaluation paths, chosen by the number of (weighted) threats:
   these risks: a 1e-6 relative change can only move an edge across θ_r when its risk is
   within 1e-6 of θ_r, which no planning decision depends on.
 
-The crossover (1,000 threats) was measured on the AWG sample points of random 40 km
-instances (one core): at 500 threats both paths take the same time, at 1,000 the fast path
-is 1.5× faster, at 2,000 1.6×, at 4,000 2.3×, at 8,000 4×. Below 1,000 the gain would be
-under 1.5×, so the exact (bit-reproducible against the formula) path is kept there. Both
-paths are deterministic and need bounded memory (no temporary grows with E · N_D).
+The crossover (1,500 threats) was measured on the AWG edges of random 40 km instances
+(``random_instance(0, n_targets=48, n_threats=n)``, wall clock, 2 shared cores): exact /
+fast = 19 / 49 ms at 500 threats, 76 / 90 at 1,000, 170 / 150 at 1,500, 295 / 208 at
+2,000, 0.94 / 0.48 s at 4,000 and 3.8 / 1.2 s at 8,000. Below the crossover the exact
+(bit-reproducible against the formula) path is also the faster one. Both paths are
+deterministic and need bounded memory (no temporary grows with E · N_D).
 
 Keep-out (our extension): a threat with ``radius > 0`` forbids any edge whose segment comes
 strictly closer than ``radius`` to it (exact segment-point distance); a tangent edge is
@@ -53,7 +54,7 @@ __all__ = [
 
 SAMPLE_FRACTIONS: tuple[float, float, float] = (1.0 / 6.0, 0.5, 5.0 / 6.0)
 CHUNK_ELEMENTS = 65_536
-FARFIELD_MIN_THREATS = 1_000
+FARFIELD_MIN_THREATS = 1_500
 RISK_RTOL = 1e-6
 
 

@@ -35,12 +35,14 @@ def convert_layout(
     """Mission ``items`` laid out for ``from_firmware`` re-laid out for ``to_firmware``.
 
     ``home`` is ``(lat_e7, lon_e7, alt_m)``, used for the ArduPilot seq-0 placeholder.
-    Fence/rally lists (or equal firmwares) are returned unchanged. Raises
+    Fence/rally lists, empty missions (count 0 clears on both firmwares; adding a home
+    item would upload a one-item mission instead) and equal firmwares are returned
+    unchanged. Raises
     :class:`LinkError` when a DO_JUMP would target the dropped home item.
     """
     items = tuple(items)
-    if from_firmware == to_firmware or (items and items[0].mission_type != MISSION):
-        return items
+    if from_firmware == to_firmware or not items or items[0].mission_type != MISSION:
+        return items  # an empty list is "clear" (count 0) on both: no home to add
     if from_firmware == "ardupilot" and to_firmware == "px4":
         rest = items[1:]
         bad = [it.seq for it in rest if it.command == DO_JUMP and it.param1 < 1]

@@ -9,7 +9,10 @@ Tolerated, because real autopilots do it (fact sheet §3.10, §4.2, §4.4, gotch
 * ArduPilot mission seq 0 is the vehicle's home, not what was sent: skipped;
 * z equal after rounding to cm (ArduPilot stores cm) and float32 packing;
 * on ArduPilot ``autocontinue`` is forced to 1: ignored;
-* params equal within float32 precision (the wire carries float32).
+* params equal within float32 precision (the wire carries float32);
+* an empty mission (count 0, which means "clear") is verified by an ArduPilot vehicle that
+  returns only its home at seq 0: ArduPilot always holds its home, so that is the cleared
+  state (PX4 returns count 0).
 
 Anything else (count, command, frame, a param, position, mission_type) is a mismatch naming
 the item and the field.
@@ -29,6 +32,7 @@ __all__ = ["Mismatch", "compare_items", "format_mismatches"]
 
 _GLOBAL_FRAMES = frozenset({0, 3, 5, 6, 10, 11})
 _TYPE_NAMES = {0: "mission", 1: "fence", 2: "rally"}
+_NAV_WAYPOINT = 16  # ArduPilot's home item at seq 0 (fact sheet §3.10)
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,15 +96,27 @@ def _compare_one(e: MissionItem, a: MissionItem, firmware: str) -> list[Mismatch
     return out
 
 
+def _only_home(actual: Sequence[MissionItem]) -> bool:
+    """A cleared ArduPilot mission: exactly one item, seq 0, a NAV_WAYPOINT mission item."""
+    return (
+        len(actual) == 1
+        and actual[0].seq == 0
+        and actual[0].mission_type == MISSION
+        and actual[0].command == _NAV_WAYPOINT
+    )
+
+
 def compare_items(
     expected: Sequence[MissionItem], actual: Sequence[MissionItem], firmware: str
 ) -> list[Mismatch]:
     """Every intolerable difference between ``expected`` (sent) and ``actual`` (downloaded).
 
-    ``firmware`` is the vehicle's (``"ardupilot"`` enables the seq-0-home and autocontinue
-    tolerances). An empty list means verified.
+    ``firmware`` is the vehicle's (``"ardupilot"`` enables the seq-0-home, cleared-mission
+    and autocontinue tolerances). An empty list means verified.
     """
     mt = expected[0].mission_type if expected else (actual[0].mission_type if actual else MISSION)
+    if not expected and firmware == "ardupilot" and _only_home(actual):
+        return []  # cleared: ArduPilot keeps its home at seq 0
     if len(expected) != len(actual):
         return [Mismatch(mt, None, "count", len(expected), len(actual))]
     out: list[Mismatch] = []

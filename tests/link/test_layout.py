@@ -38,3 +38,9 @@ def test_fence_unchanged_and_jump_to_home_refused():
     ap.append(replace(ap[-1], seq=len(ap), command=177, frame=2, param1=0.0))
     with pytest.raises(LinkError, match="DO_JUMP"):
         convert_layout(ap, "ardupilot", "px4", HOME)
+
+
+@pytest.mark.parametrize(("src", "dst"), [("px4", "ardupilot"), ("ardupilot", "px4")])
+def test_empty_mission_stays_empty_so_it_clears(src, dst):
+    """An empty mission is count 0 (clear) on both layouts: no home item is added."""
+    assert convert_layout((), src, dst, HOME) == ()

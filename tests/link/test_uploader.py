@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from missionplan.errors import LinkError, ScenarioError
@@ -137,16 +138,29 @@ def test_read_outdir_errors(tmp_path):
     ],
 )
 def test_bad_item_codes_over_udp_are_final(mock_fleet, tmp_path, change, code):
-    """A bad item is refused with its MAV_MISSION_RESULT, not retried, old mission kept."""
+    """A bad item is refused with its MAV_MISSION_RESULT, not retried, and the mission
+    uploaded before it is still on the vehicle and comes back on download."""
     from dataclasses import replace
 
-    mission = list(make_mission(3, "ardupilot"))
+    from missionplan.link.gcs import GcsLink
+
+    good = read_outdir(
+        write_outdir(tmp_path / "g", [("a", 1, "ardupilot", make_mission(4, "ardupilot"), (), ())])
+    )
+    fleet = mock_fleet(1)
+    (r,) = upload_fleet(good, {"a": fleet.links[0]}, **KW)
+    assert r.ok and r.verified
+    mission = list(make_mission(3, "ardupilot", rng=np.random.default_rng(7)))
     mission[2] = replace(mission[2], **change)
     files = read_outdir(write_outdir(tmp_path / "o", [("a", 1, "ardupilot", mission, (), ())]))
-    fleet = mock_fleet(1)
     (r,) = upload_fleet(files, {"a": fleet.links[0]}, **KW)
     assert not r.ok and code in r.error and r.attempts == 1
-    assert len(fleet.vehicle(1).mission) == 1  # only home: nothing stored
+    assert compare_items(good[0].mission, fleet.vehicle(1).mission, "ardupilot") == []
+    with GcsLink(fleet.links[0], 1, timeouts=FAST) as link:
+        link.wait_heartbeat(5.0)
+        downloaded = link.download(0)
+    assert len(downloaded) == len(good[0].mission) != len(mission)
+    assert compare_items(good[0].mission, downloaded, "ardupilot") == []
 
 
 def test_denied_by_busy_vehicle_is_retried_with_backoff(mock_fleet, tmp_path):
@@ -165,3 +179,37 @@ def test_denied_by_busy_vehicle_is_retried_with_backoff(mock_fleet, tmp_path):
     (r,) = upload_fleet(files, {"uav0": fleet.links[0]}, **{**KW, "backoff": 0.2})
     assert r.ok and r.verified and r.attempts >= 5  # 4 transfers + at least one retry
     assert 15 in fleet.vehicle(1).uploads_aborted  # the foreign upload was cancelled
+
+
+@pytest.mark.parametrize("firmware", ["ardupilot", "px4"])
+@pytest.mark.parametrize("built", ["ardupilot", "px4"])
+def test_uav_without_targets_clears_and_verifies(mock_fleet, tmp_path, firmware, built):
+    """An empty mission uploads as count 0, clears the old one and verifies on both firmwares."""
+    fleet = mock_fleet(1, firmware=firmware)
+    link = {"uav0": fleet.links[0]}
+    first = outdir(tmp_path / "first", [(firmware, 3, False)])
+    (r,) = upload_fleet(first, link, **KW)
+    assert r.ok and len(fleet.vehicle(1).mission) == len(first[0].mission)
+    rows = [("uav0", 1, built, (), make_fence(), ())]
+    files = read_outdir(write_outdir(tmp_path / "empty", rows))
+    (r,) = upload_fleet(files, link, **KW)
+    assert r.ok and r.verified, r.error
+    assert r.counts["mission"] == 0
+    held = fleet.vehicle(1).mission
+    if firmware == "ardupilot":
+        assert len(held) == 1 and held[0].seq == 0 and held[0].z == 488.0  # home only
+    else:
+        assert held == ()
+
+
+def test_eight_uavs_four_targets_all_verify(mock_fleet, tmp_path):
+    """The reviewer's case: 8 ArduPilot UAVs, half of them idle, all end verified."""
+    specs = [("ardupilot", 2 if k < 4 else 0, False) for k in range(8)]
+    rows = [
+        (f"u{k}", k + 1, fw, make_mission(n, fw) if n else (), (), ())
+        for k, (fw, n, _) in enumerate(specs)
+    ]
+    files = read_outdir(write_outdir(tmp_path / "out", rows))
+    fleet = mock_fleet(8)
+    res = upload_fleet(files, dict(zip([f.uav for f in files], fleet.links, strict=True)), **KW)
+    assert [(r.uav, r.verified) for r in res] == [(f"u{k}", True) for k in range(8)]

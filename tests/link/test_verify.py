@@ -56,3 +56,22 @@ def test_nan_param_may_return_as_zero_but_not_as_other_value():
     assert (
         compare_items(px, [px[0], replace(px[1], param4=5.0), px[2]], "px4")[0].field == "param4"
     )
+
+
+def test_cleared_ardupilot_mission_holding_only_home_verifies():
+    """An empty upload (clear) matches ArduPilot's home-only list, on ArduPilot only."""
+    from missionplan.link.item_rules import home_item
+
+    home = (home_item(1, 2, 3.0),)
+    assert compare_items((), home, "ardupilot") == []
+    assert compare_items((), (), "ardupilot") == []
+    (bad,) = compare_items((), home, "px4")
+    assert (bad.field, bad.expected, bad.actual) == ("count", 0, 1)
+
+
+def test_cleared_mission_with_more_than_home_is_a_mismatch():
+    """A vehicle still holding real items after a clear fails verification."""
+    (bad,) = compare_items((), AP[:2], "ardupilot")
+    assert bad.field == "count" and bad.expected == 0
+    fence_left = [replace(AP[0], mission_type=1)]
+    assert compare_items((), fence_left, "ardupilot") != []

@@ -151,7 +151,7 @@ def _scaling_table(repeat: int, quick: bool) -> None:
     default (certified far field from ``FARFIELD_MIN_THREATS`` on). ``risk/nlogn`` is
     risk / (n log n) normalised to the first row (flat when it grows like n log n). The
     last rows give the fitted exponent α of ``t ∝ n^α`` over all sizes and over the sizes
-    at or above the crossover; n log n over 250 … 8,000 corresponds to α ≈ 1.1-1.2, n² to 2.
+    at or above the crossover, each followed by the α of n log n over the same sizes.
     """
     print(
         "\n3. graph stage scaling (48 targets, 8 UAVs, 40 km square; ms; "
@@ -204,7 +204,8 @@ def _scaling_table(repeat: int, quick: bool) -> None:
             continue
         ns = [sizes[i] for i in idx]
         fits = "".join(f"{_slope(ns, [rows[c][i] for i in idx]):>13.2f}" for c in cols)
-        print(f"{label:>19}" + fits)
+        ref = _slope(ns, [n * math.log(n) for n in ns])
+        print(f"{label:>19}" + fits + f"   (n log n: α = {ref:.2f}, n²: 2)")
 
 
 if __name__ == "__main__":

@@ -219,6 +219,7 @@ def _powers(z: np.ndarray, p: int) -> np.ndarray:
 
 
 def _chunks(n: int, size: int) -> list[slice]:
+    """Consecutive slices of at most ``size`` covering ``range(n)``."""
     return [slice(lo, min(lo + size, n)) for lo in range(0, n, max(1, size))]
 
 
@@ -287,10 +288,11 @@ def _traverse(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Dual-tree walk: accepted (target, source) node pairs and exact (leaf, leaf) pairs.
 
-    A pair is accepted when its error bound ``weight[s] · e(q, |D|)`` is at most
-    ``allowed[t]``; one that fails is split at its larger node (at the one that is not a
-    leaf, if only one is). Returns accepted targets, sources and bounds, then the exact
-    pairs' targets and sources.
+    A pair goes to P2P when ``|T|·|S| ≤ DIRECT_MAX`` (cheaper than an M2L); else it is
+    accepted when its error bound ``weight[s] · _error_per_weight(ρ_s, r_t, |D|)`` is at
+    most ``allowed[t]``; else two leaves go to P2P and any other pair is split at its
+    larger node (at the one that is not a leaf, if only one is). Returns accepted targets,
+    sources and bounds, then the P2P pairs' targets and sources.
     """
     t_leaf, s_leaf = tt.leaf, st.leaf
     t_n, s_n = tt.stop - tt.start, st.stop - st.start

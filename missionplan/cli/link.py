@@ -3,6 +3,9 @@
 Thin wrappers over :mod:`missionplan.link`. Decisions:
 
 - ``mock --port 0`` picks free ports and prints them; the startup line goes to stderr.
+- ``--link`` values are checked before any connection opens
+  (:func:`missionplan.link.conn.parse_conn`): a malformed CONN is a usage error (exit 2)
+  listing the valid forms, not pymavlink's ``int()`` text.
 - ``upload --only`` takes comma-separated ids (repeatable); ``--timeout`` is the heartbeat
   wait per UAV; ``--retries`` the protocol retries (spec default 5), whole transfers are
   retried 3 times with backoff on transient refusals.
@@ -186,13 +189,23 @@ class _Live:
             self._draw()
 
 
+def _conn(value: str, hint: str = "--link") -> str:
+    """A checked CONN string, or a usage error (exit 2) listing the valid forms."""
+    from missionplan.link.conn import parse_conn
+
+    try:
+        return parse_conn(value).text
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint=hint) from None
+
+
 def _parse_links(values: tuple[str, ...]) -> dict[str, str]:
     out = {}
     for v in values:
         uav, sep, conn = v.partition("=")
         if not sep or not uav or not conn:
             raise click.BadParameter(f"{v!r} is not UAV=CONN", param_hint="--link")
-        out[uav] = conn
+        out[uav] = _conn(conn)
     return out
 
 
@@ -203,7 +216,8 @@ def _parse_links(values: tuple[str, ...]) -> dict[str, str]:
     "links",
     multiple=True,
     metavar="UAV=CONN",
-    help="pymavlink connection for a UAV, e.g. alpha=udpout:127.0.0.1:14551.",
+    help="Connection for a UAV: udpout:HOST:PORT, udpin:HOST:PORT, tcp:HOST:PORT or a "
+    "serial device[,BAUD], e.g. alpha=udpout:127.0.0.1:14551.",
 )
 @click.option(
     "--base-port",
@@ -283,7 +297,13 @@ def upload(
 
 
 @click.command()
-@click.option("--link", "conn", required=True, help="pymavlink connection string.")
+@click.option(
+    "--link",
+    "conn",
+    required=True,
+    metavar="CONN",
+    help="udpout:HOST:PORT, udpin:HOST:PORT, tcp:HOST:PORT or a serial device[,BAUD].",
+)
 @click.option("--sysid", required=True, type=click.IntRange(1, 255))
 @click.option(
     "--type", "mtype", type=click.Choice(list(_TYPES)), default="mission", show_default=True
@@ -312,6 +332,7 @@ def download(
     from missionplan.link.gcs import GcsLink
     from missionplan.link.mission_protocol import Timeouts
 
+    conn = _conn(conn)
     with GcsLink(
         conn, sysid, signing_key=_key(signing_key), timeouts=Timeouts(retries=retries)
     ) as link:

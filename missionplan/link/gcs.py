@@ -2,7 +2,8 @@
 
 ``mavutil.mavlink_connection(CONN, source_system=255, source_component=190)`` owns the
 transport (``udpout:``, ``udpin:``, ``tcp:``, serial: what makes this work against SITL and
-real links); bytes go through :class:`~missionplan.link.codec.Codec` (garbage tolerance,
+real links; the string is checked first by :func:`~missionplan.link.conn.parse_conn`, and a
+serial ``DEVICE,BAUD`` is opened at that baud); bytes go through :class:`~missionplan.link.codec.Codec` (garbage tolerance,
 signing) into :class:`MissionUploader` / :class:`MissionDownloader`, re-armed on their
 ``deadline()``, the way aioquic's ``transmit()`` does. The GCS sends its own HEARTBEAT at
 1 Hz (MAV_TYPE_GCS) so ``udpin``-style vehicles, and the mock, learn its address.
@@ -20,6 +21,7 @@ from pymavlink import mavutil  # MAVLINK20 set in missionplan.link
 
 from missionplan.errors import LinkError
 from missionplan.link.codec import Codec, Decoded, mavlink2
+from missionplan.link.conn import parse_conn
 from missionplan.link.mission_protocol import (
     DownloadComplete,
     DownloadFailed,
@@ -63,8 +65,14 @@ class GcsLink:
         self.sysid = sysid
         self.timeouts = timeouts or Timeouts()
         try:
+            parsed = parse_conn(conn)
+        except ValueError as exc:
+            raise LinkError(str(exc)) from None
+        extra = {} if parsed.baud is None else {"baud": parsed.baud}
+        device = parsed.device if parsed.kind == "serial" else parsed.text
+        try:
             self.conn = mavutil.mavlink_connection(
-                conn, source_system=source_system, source_component=source_component
+                device, source_system=source_system, source_component=source_component, **extra
             )
         except Exception as exc:
             raise LinkError(f"cannot open link {conn!r}: {exc}") from exc

@@ -160,3 +160,14 @@ def test_live_progress_draws_one_line_per_uav(capsys):
     quiet = _Live(["alpha"], enabled=False)
     quiet.update("alpha", "upload", 1, 2)
     assert capsys.readouterr().err == ""
+
+
+def test_malformed_conn_is_a_usage_error_listing_the_forms(tmp_path):
+    """--link a=bogus:xx (upload) and --link bogus:xx (download) exit 2 naming the CONN forms."""
+    out = outdir(tmp_path)
+    r = run("upload", str(out), "--link", "u0=bogus:xx")
+    assert r.exit_code == 2 and "int()" not in r.output and "invalid literal" not in r.output
+    for form in ("udpout:HOST:PORT", "udpin:HOST:PORT", "tcp:HOST:PORT", "serial device"):
+        assert form in r.output
+    r = run("download", "--link", "udpout:h:xx", "--sysid", "1", "--out", str(tmp_path / "m.json"))
+    assert r.exit_code == 2 and "port 'xx'" in r.output

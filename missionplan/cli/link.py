@@ -2,7 +2,9 @@
 
 Thin wrappers over :mod:`missionplan.link`. Decisions:
 
-- ``mock --port 0`` picks free ports and prints them; the startup line goes to stderr.
+- ``mock --port 0`` picks free ports and prints them; the startup line goes to stderr, and
+  so does a summary at exit: uploads accepted and, with ``--signing-key`` (or when any
+  happened), the packets rejected as unsigned or wrongly signed, per sysid.
 - ``--link`` values are checked before any connection opens
   (:func:`missionplan.link.conn.parse_conn`): a malformed CONN is a usage error (exit 2)
   listing the valid forms, not pymavlink's ``int()`` text.
@@ -148,6 +150,23 @@ def mock(
         if old is not None:
             signal.signal(signal.SIGTERM, old)
         fleet.close()
+        click.echo(_stop_line(fleet), err=True)
+
+
+def _stop_line(fleet: Any) -> str:
+    """The mock's exit summary: accepted uploads and packets rejected for their signature."""
+    stats = [v.stats for v in fleet.vehicles]
+    accepted = sum(s["uploads_accepted"] for s in stats)
+    line = f"mock: stopped; {accepted} upload(s) accepted"
+    rejected = {
+        v.sysid: s["unsigned_rejected"] for v, s in zip(fleet.vehicles, stats, strict=True)
+    }
+    total = sum(rejected.values())
+    if fleet.signing or total:
+        per = ", ".join(f"sysid {k}: {n}" for k, n in rejected.items() if n)
+        line += f"; {total} packet(s) rejected as unsigned or wrongly signed"
+        line += f" ({per}): check the GCS's --signing-key" if total else ""
+    return line
 
 
 class _Live:

@@ -9,7 +9,8 @@ Tolerated and counted in :class:`CodecStats`, never raised: random bytes and bad
 (pymavlink's ``robust_parsing``), truncated MAVLink 2 payloads (zero-extended by pymavlink,
 fact sheet §3.1), MAVLink 1 frames (decoded; :attr:`Peer.mavlink` = 1 and replies go out as
 MAVLink 1), messages addressed to another system/component, and, when a signing key is set,
-unsigned or wrongly signed packets (fact sheet §6). Float MISSION_ITEM x/y (degrees) are
+unsigned or wrongly signed packets (fact sheet §6). Accepted signed messages are counted
+too (``signed``), so a GCS without a key can tell the user that the vehicle signs. Float MISSION_ITEM x/y (degrees) are
 rounded to degE7 for global frames (gotcha 8: round, don't truncate).
 """
 
@@ -68,6 +69,7 @@ class CodecStats:
     other_target: int = 0
     mavlink1: int = 0
     unsigned_rejected: int = 0
+    signed: int = 0  # accepted messages that carried a signature (checked only with a key)
 
 
 @dataclass(frozen=True, slots=True)
@@ -158,6 +160,8 @@ class Codec:
             v1 = bool(getattr(m, "_msgbuf", b"") and m._msgbuf[0] == mavlink2.PROTOCOL_MARKER_V1)
             if v1:
                 self.stats.mavlink1 += 1
+            elif _is_signed(m):
+                self.stats.signed += 1
             self.stats.messages += 1
             peer = Peer(m.get_srcSystem(), m.get_srcComponent(), 1 if v1 else 2)
             out.append(Decoded(_to_protocol(m), peer, m))
@@ -180,6 +184,16 @@ class Codec:
         self.mav.total_packets_sent += 1
         self.mav.total_bytes_sent += len(buf)
         return bytes(buf)
+
+
+def _is_signed(m: Any) -> bool:
+    """True for a MAVLink 2 frame whose incompat_flags carry MAVLINK_IFLAG_SIGNED."""
+    buf = getattr(m, "_msgbuf", b"") or b""
+    return (
+        len(buf) > 2
+        and buf[0] == mavlink2.PROTOCOL_MARKER_V2
+        and bool(buf[2] & mavlink2.MAVLINK_IFLAG_SIGNED)
+    )
 
 
 def _item_from_int(m: Any, int_: bool) -> MissionItem:

@@ -80,6 +80,9 @@ class GcsLink:
         self.codec = Codec(
             source_system, source_component, signing_key=signing_key, datagrams=datagrams
         )
+        self.signing = signing_key is not None
+        self.datagrams_in = 0
+        self.heard_sysids: set[int] = set()
         self.vehicle: Peer | None = None
         self.firmware: str | None = None
         self.autopilot: int | None = None
@@ -115,7 +118,41 @@ class GcsLink:
                 return out
             if isinstance(data, str):
                 data = data.encode("latin-1")
-            out.extend(d for d in self.codec.decode(bytes(data)) if d.peer.sysid == self.sysid)
+            self.datagrams_in += 1
+            decoded = self.codec.decode(bytes(data))
+            self.heard_sysids.update(d.peer.sysid for d in decoded)
+            out.extend(d for d in decoded if d.peer.sysid == self.sysid)
+
+    def signing_hint(self) -> str:
+        """Why nothing usable may have arrived, as ``"; ..."`` (or ``""``), for error texts.
+
+        Signing problems look like a dead link (the receiver drops every packet silently),
+        so the error says what the codec saw: packets rejected for their signature, a key
+        given but nothing valid received, a vehicle that signs while we do not, or other
+        sysids heard instead.
+        """
+        st = self.codec.stats
+        if st.unsigned_rejected:
+            return (
+                f"; {st.unsigned_rejected} packet(s) were rejected as unsigned or signed "
+                "with another key: is the --signing-key right?"
+            )
+        if self.signing and st.messages == 0:
+            return (
+                "; a signing key was given and no valid packet arrived: is the --signing-key "
+                "right (and does the vehicle use signing)?"
+            )
+        if not self.signing and st.signed:
+            return "; the vehicle signs its messages and may ignore ours: pass --signing-key"
+        others = sorted(self.heard_sysids - {self.sysid})
+        if others:
+            return f"; heard sysid {', '.join(map(str, others))} instead: is the sysid right?"
+        if self.datagrams_in == 0:
+            return (
+                "; nothing was received (is a vehicle on that link, and does it need "
+                "--signing-key?)"
+            )
+        return ""
 
     # ------------------------------------------------------------------ API
     def wait_heartbeat(self, timeout: float = 10.0) -> str:
@@ -126,6 +163,7 @@ class GcsLink:
             if now >= end:
                 raise LinkError(
                     f"no heartbeat from sysid {self.sysid} on {self.conn_str} within {timeout:g} s"
+                    + self.signing_hint()
                 )
             self._heartbeat(now)
             for d in self._pump(min(end - now, self._next_beat - now, 0.2)):
@@ -180,7 +218,7 @@ class GcsLink:
         m.start_upload_of_type(tuple(items), mission_type, time.monotonic())
         ev = self._run(m, (UploadComplete, UploadFailed), progress, "upload")
         if isinstance(ev, UploadFailed):
-            raise TransferError(ev.reason, ev.result)
+            raise TransferError(ev.reason + self._timeout_hint(ev.result), ev.result)
         return ev.count
 
     def download(
@@ -191,8 +229,17 @@ class GcsLink:
         m.start_download(mission_type, time.monotonic())
         ev = self._run(m, (DownloadComplete, DownloadFailed), progress, "download")
         if isinstance(ev, DownloadFailed):
-            raise TransferError(ev.reason, ev.result)
+            raise TransferError(ev.reason + self._timeout_hint(ev.result), ev.result)
         return ev.items
+
+    def _timeout_hint(self, result: int | None) -> str:
+        """A signing hint for timeouts (no MAV_MISSION_RESULT): the vehicle went silent."""
+        if result is not None:
+            return ""
+        st = self.codec.stats
+        if st.unsigned_rejected or (not self.signing and st.signed):
+            return self.signing_hint()
+        return ""
 
     def close(self) -> None:
         with contextlib.suppress(Exception):

@@ -15,6 +15,10 @@ written atomically (temp file + ``os.replace``) as ``{"format": "missionplan.sav
 holding the items as a download would return them (decision: the vehicle's view, so
 ArduPilot's seq 0 is its home).
 
+With ``signing_key``, packets that are unsigned or signed with another key are dropped and
+counted (``stats["unsigned_rejected"]``); the first from each sender is logged as a
+``signing_rejected`` event and the ``stop`` event carries the count.
+
 Decision: the mock's server uses a 0.25 s re-request interval and 20 retries (≈ 5 s, PX4's
 protocol timeout) rather than the spec's 5, so a 20 %-loss link does not cancel uploads.
 """
@@ -94,6 +98,7 @@ class MockVehicle:
         self._out: FaultInjector[tuple[bytes, Address]] = FaultInjector(faults_out, rout)
         self._addrs: dict[Address, float] = {}
         self._peer_addr: dict[tuple[int, int], Address] = {}
+        self._unsigned_from: set[Address] = set()
         self._next_beat = 0.0
         self.save_dir = save_dir
         self._log = log
@@ -151,7 +156,17 @@ class MockVehicle:
     def step(self, now: float) -> None:
         """Process due inbound datagrams, timers and heartbeats; release due outbound."""
         for data, addr in self._in.pop_due(now):
+            rejected = self.codec.stats.unsigned_rejected
             decoded = self.codec.decode(data)
+            if self.codec.stats.unsigned_rejected > rejected and addr not in self._unsigned_from:
+                # Once per sender: a GCS without (or with another) key looks like a dead link.
+                self._unsigned_from.add(addr)
+                self._event(
+                    now,
+                    "signing_rejected",
+                    address=f"{addr[0]}:{addr[1]}",
+                    hint="unsigned or signed with another key; check --signing-key",
+                )
             if decoded and addr not in self._addrs:
                 # Only a sender of valid (and, with signing, signed) MAVLink becomes a peer.
                 self._event(now, "peer", address=f"{addr[0]}:{addr[1]}")
@@ -300,6 +315,7 @@ class MockFleet:
         if len(fws) != n or any(f not in AUTOPILOT_IDS for f in fws):
             raise ValueError(f"firmware must be ardupilot/px4 (one or {n}), got {firmware!r}")
         self.host = host
+        self.signing = signing_key is not None
         self._log: TextIO | None = open(log_path, "a") if log_path else None  # noqa: SIM115
         save = Path(save_dir) if save_dir else None
         if save is not None:

@@ -171,3 +171,36 @@ def test_malformed_conn_is_a_usage_error_listing_the_forms(tmp_path):
         assert form in r.output
     r = run("download", "--link", "udpout:h:xx", "--sysid", "1", "--out", str(tmp_path / "m.json"))
     assert r.exit_code == 2 and "port 'xx'" in r.output
+
+
+def test_mock_reports_rejected_unsigned_packets_at_exit():
+    """A signed mock prints how many unsigned packets it rejected when it stops."""
+    import socket
+    import threading
+
+    from missionplan.link.codec import Codec, mavlink2
+    from missionplan.link.udp import UdpSocket
+
+    probe = UdpSocket()
+    port = probe.port
+    probe.close()
+    hb = Codec(255, 190).encode(mavlink2.MAVLink_heartbeat_message(6, 8, 0, 0, 0, 3))
+    stop = threading.Event()
+
+    def spam() -> None:
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        while not stop.wait(0.05):
+            s.sendto(hb, ("127.0.0.1", port))
+        s.close()
+
+    t = threading.Thread(target=spam)
+    t.start()
+    try:
+        r = run("mock", "--port", str(port), "--duration", "0.6", "--signing-key", "ab" * 32)
+    finally:
+        stop.set()
+        t.join()
+    assert r.exit_code == 0, r.output
+    last = r.output.strip().splitlines()[-1]
+    assert "rejected as unsigned or wrongly signed (sysid 1:" in last and "--signing-key" in last
+    assert int(last.split("; ")[-1].split()[0]) > 0

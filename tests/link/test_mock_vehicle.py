@@ -157,3 +157,65 @@ def test_gcs_udpin_picks_the_autopilot_heartbeat():
         assert link.wait_heartbeat(3) == "px4"
         assert link.vehicle == Peer(1, 1)
         s.close()
+
+
+def test_signing_mismatch_says_check_the_signing_key(mock_fleet, tmp_path):
+    """Wrong or missing key: the no-heartbeat error points at --signing-key; the mock logs it."""
+    log = tmp_path / "log.jsonl"
+    fleet = mock_fleet(1, signing_key=KEY, log_path=log)
+    other = bytes(range(2, 34))
+    wrong = pytest.raises(LinkError, match=r"no heartbeat.*is the --signing-key right")
+    with GcsLink(fleet.links[0], 1, signing_key=other) as link, wrong:
+        link.wait_heartbeat(1.2)
+    missing = pytest.raises(LinkError, match=r"nothing was received.*--signing-key")
+    with GcsLink(fleet.links[0], 1) as link, missing:
+        link.wait_heartbeat(1.2)
+    rejected = fleet.vehicle(1).stats["unsigned_rejected"]
+    assert rejected >= 2
+    fleet.stop()
+    events = [json.loads(line) for line in log.read_text().splitlines()]
+    assert len([e for e in events if e["event"] == "signing_rejected"]) == 2  # one per GCS
+    assert events[-1]["event"] == "stop" and events[-1]["unsigned_rejected"] == rejected
+
+
+def _udpin_gcs_port():
+    from missionplan.link.udp import UdpSocket
+
+    probe = UdpSocket()
+    port = probe.port
+    probe.close()
+    return port
+
+
+@pytest.mark.parametrize(
+    ("gcs_key", "vehicle_key", "sysid", "hint"),
+    [
+        (KEY, None, 1, "1 packet(s) were rejected as unsigned"),
+        (KEY, bytes(range(2, 34)), 1, "rejected as unsigned or signed with another key"),
+        (None, None, 2, "heard sysid 2 instead"),
+    ],
+)
+def test_rejected_traffic_is_named_in_the_heartbeat_error(gcs_key, vehicle_key, sysid, hint):
+    """Heartbeats the GCS rejected (signing) or from another sysid are named in the error."""
+    port = _udpin_gcs_port()
+    with GcsLink(f"udpin:127.0.0.1:{port}", 1, signing_key=gcs_key) as link:
+        veh = Codec(sysid, 1, signing_key=vehicle_key)
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.sendto(
+            veh.encode(mavlink2.MAVLink_heartbeat_message(2, 3, 0, 0, 4, 3)), ("127.0.0.1", port)
+        )
+        s.close()
+        with pytest.raises(LinkError, match="no heartbeat") as info:
+            link.wait_heartbeat(0.6)
+    assert hint in str(info.value)
+
+
+def test_codec_counts_signed_messages_it_cannot_check():
+    """Without a key, signed messages are accepted but counted, so the GCS can hint at signing."""
+    signed = Codec(1, 1, signing_key=KEY).encode(
+        mavlink2.MAVLink_heartbeat_message(2, 3, 0, 0, 4, 3)
+    )
+    plain = Codec(1, 1).encode(mavlink2.MAVLink_heartbeat_message(2, 3, 0, 0, 4, 3))
+    rx = Codec(255, 190)
+    assert len(rx.decode(signed)) == 1 and len(rx.decode(plain)) == 1
+    assert rx.stats.signed == 1 and rx.stats.messages == 2

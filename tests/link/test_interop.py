@@ -1,4 +1,7 @@
-"""Interop over real UDP on 127.0.0.1: MAVProxy and pymavlink's mavwp against the mock."""
+"""Interop over real UDP on 127.0.0.1: MAVProxy and pymavlink's mavwp against the mock.
+
+The files are the real ``missionplan build`` output of ``examples/coast.yaml`` (ArduPilot).
+"""
 
 from __future__ import annotations
 
@@ -7,16 +10,18 @@ import shutil
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
+from click.testing import CliRunner
 
-from missionplan.link.files import render_download_wpl
-from missionplan.link.fixtures import make_mission, write_outdir
+from missionplan.cli.main import cli
 from missionplan.link.uploader import read_outdir
 from missionplan.link.verify import compare_items
 from missionplan.missions.items import MissionItem
 
 MAVPROXY = shutil.which("mavproxy.py")
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "coast.yaml"
 
 
 def wait_for(cond, timeout):
@@ -28,20 +33,23 @@ def wait_for(cond, timeout):
     return False
 
 
-@pytest.fixture
-def built(tmp_path):
-    """A one-UAV ArduPilot OUTDIR and its mission as a .waypoints file."""
-    mission = make_mission(6, "ardupilot")
-    out = write_outdir(tmp_path / "out", [("alpha", 1, "ardupilot", mission, (), ())])
-    (mf,) = read_outdir(out)
-    wpl = tmp_path / "alpha.waypoints"
-    wpl.write_text(render_download_wpl(mf.mission, firmware="ardupilot", mission_type=0))
-    return mf, wpl
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """examples/coast.yaml built for ArduPilot; the UAV with the longest mission and its WPL."""
+    out = tmp_path_factory.mktemp("interop") / "out"
+    r = CliRunner().invoke(
+        cli, ["build", str(EXAMPLE), "--out", str(out), "--firmware", "ardupilot", "-q"]
+    )
+    assert r.exit_code == 0, r.output
+    mf = max(read_outdir(out), key=lambda f: len(f.mission))
+    assert mf.firmware == "ardupilot" and len(mf.mission) > 5
+    return mf, out / f"{mf.uav}.waypoints"
 
 
 @pytest.mark.skipif(MAVPROXY is None, reason="mavproxy.py not on PATH")
 def test_mavproxy_uploads_waypoints_into_mock(mock_fleet, built, tmp_path):
-    """Headless MAVProxy `wp load` into the mock; saved items match <id>.mission.json."""
+    """Headless MAVProxy `wp load`s a built <id>.waypoints; the mock's saved items match
+    <id>.mission.json (±1 degE7 and verify's other tolerances; seq 0 is the vehicle's home)."""
     mf, wpl = built
     fleet = mock_fleet(1, firmware="ardupilot", save_dir=tmp_path / "save")
     veh = fleet.vehicle(1)
@@ -77,11 +85,13 @@ def test_mavproxy_uploads_waypoints_into_mock(mock_fleet, built, tmp_path):
             proc.wait()
     doc = json.loads((tmp_path / "save" / "sysid-1-mission.json").read_text())
     saved = [MissionItem.from_json(d) for d in doc["items"]]
+    assert len(saved) == len(mf.mission)
     assert compare_items(mf.mission, saved, "ardupilot") == []
+    assert [it.command for it in saved[1:]] == [it.command for it in mf.mission[1:]]
 
 
 def test_mavwp_reads_our_waypoints_file(built):
-    """pymavlink's MAVWPLoader loads our WPL with the same items (±1 degE7)."""
+    """pymavlink's MAVWPLoader loads a built WPL with the mission.json's items (±1 degE7)."""
     from pymavlink import mavwp
 
     mf, wpl = built

@@ -11,7 +11,8 @@ point × threat pairs.
 
 Decisions: a point exactly on a keep-out circle is allowed (only strictly inside is
 refused); threats may lie outside the area (a threat just beyond the planning rectangle
-still shapes the risk inside it); UAV starts and targets must be inside.
+still shapes the risk inside it), with a :class:`~missionplan.errors.ThreatOutsideAreaWarning`
+so the user knows; UAV starts and targets must be inside.
 """
 
 from __future__ import annotations
@@ -21,9 +22,10 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from missionplan.errors import ScenarioError
 from missionplan.scenario.diagnostics import entry_path
 from missionplan.scenario.model import Area
-from missionplan.scenario.source import LocatedScenarioError, YamlDocument
+from missionplan.scenario.source import YamlDocument
 
 __all__ = [
     "Loc",
@@ -33,15 +35,16 @@ __all__ = [
     "check_range",
     "check_keep_out",
     "check_in_area",
+    "threats_outside_message",
 ]
 
 Loc = tuple[str | int, ...]
 
 
-def located_error(doc: YamlDocument, loc: Loc, problem: str, fix: str) -> LocatedScenarioError:
+def located_error(doc: YamlDocument, loc: Loc, problem: str, fix: str) -> ScenarioError:
     """A one-line error for the entry at ``loc`` of ``doc``, with its line and column."""
     mark = doc.mark(loc)
-    return LocatedScenarioError(
+    return ScenarioError(
         problem,
         file=doc.path,
         entry=entry_path(loc, doc.data) or None,
@@ -139,6 +142,53 @@ def check_keep_out(
     )
 
 
+def _outside(xy: NDArray[np.float64], area: Area) -> NDArray[np.float64]:
+    """Distance (m) of each point outside ``area``, 0 inside or on the boundary."""
+    lo = np.array([area.min_x, area.min_y])
+    hi = np.array([area.max_x, area.max_y])
+    gap = np.maximum(lo - xy, 0.0) + np.maximum(xy - hi, 0.0)  # per axis, 0 inside
+    return np.hypot(gap[:, 0], gap[:, 1])
+
+
+def _area_text(area: Area) -> str:
+    return f"x {area.min_x:.0f}..{area.max_x:.0f}, y {area.min_y:.0f}..{area.max_y:.0f} m"
+
+
+def threats_outside_message(
+    doc: YamlDocument,
+    locs: Sequence[Loc],
+    threat_ids: Sequence[str],
+    threat_xy: NDArray[np.float64],
+    area: Area,
+) -> str | None:
+    """One warning line for threats whose centre lies outside ``area`` (``None`` if none).
+
+    Not an error (decision): a SAM site just across the border still threatens paths
+    inside, so the threat is kept and counts in the eq. (2) risk as usual; the warning
+    only makes sure the user meant it. The first such threat in file order is named with
+    its line; the others are counted and their ids listed (up to five).
+    """
+    if not len(threat_ids):
+        return None
+    out = _outside(threat_xy, area)
+    bad = np.flatnonzero(out > 0)
+    if not bad.size:
+        return None
+    i = int(bad[0])
+    rest = [threat_ids[int(j)] for j in bad[1:]]
+    more = ""
+    if rest:
+        listed = ", ".join(rest[:5]) + (", ..." if len(rest) > 5 else "")
+        more = f" ({len(rest)} more threat{'s' if len(rest) > 1 else ''} outside: {listed})"
+    return located_error(
+        doc,
+        locs[i],
+        f"threat {threat_ids[i]} lies {out[i]:.0f} m outside the area ({_area_text(area)})" + more,
+        "it is kept and still counts in the risk of every path inside the area; "
+        "remove it or enlarge area: if that is not meant",
+    ).one_line()
+
+
 def check_in_area(
     doc: YamlDocument,
     locs: Sequence[Loc],
@@ -149,17 +199,13 @@ def check_in_area(
     """Refuse a UAV start or target outside the planning ``area`` (boundary included)."""
     if not len(locs):
         return
-    lo = np.array([area.min_x, area.min_y])
-    hi = np.array([area.max_x, area.max_y])
-    gap = np.maximum(lo - xy, 0.0) + np.maximum(xy - hi, 0.0)  # per axis, 0 inside
-    out = np.hypot(gap[:, 0], gap[:, 1])
+    out = _outside(xy, area)
     bad = np.flatnonzero(out > 0)
     if bad.size:
         i = int(bad[0])
         raise located_error(
             doc,
             locs[i],
-            f"{labels[i]} lies {out[i]:.0f} m outside the area "
-            f"(x {area.min_x:.0f}..{area.max_x:.0f}, y {area.min_y:.0f}..{area.max_y:.0f} m)",
+            f"{labels[i]} lies {out[i]:.0f} m outside the area ({_area_text(area)})",
             "move it inside, enlarge area:, or leave area: out to fit every point",
         )

@@ -13,15 +13,18 @@ difflib "did you mean".
 from __future__ import annotations
 
 import difflib
+import math
 import types
 import typing
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+import yaml
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from missionplan.scenario.source import LocatedScenarioError, YamlDocument
+from missionplan.errors import ScenarioError
+from missionplan.scenario.source import YamlDocument
 
 __all__ = ["entry_path", "scenario_error", "describe_value"]
 
@@ -29,6 +32,7 @@ _POINT_HINT = {
     "local": "write it as [x, y] (metres east, north of the origin), or set frame: geodetic",
     "geodetic": "write it as {lat: 47.39, lon: 8.54}, or set frame: local",
 }
+_POINT_KEYS = ("start", "position", "min", "max")
 _MISSING_FIX = {
     "version": "add 'version: 1' as the first line",
     "uavs": "list at least one UAV under uavs:, e.g. - {id: u1, start: [0, 0]}",
@@ -143,13 +147,125 @@ def _did_you_mean(word: str, choices: Sequence[str]) -> str | None:
     return close[0] if close else None
 
 
-def _message(err: ErrorDetails, model: type[BaseModel], frame: str) -> tuple[str, str | None]:
-    """(problem, fix) for one pydantic error."""
+def _value_at(data: Any, loc: Sequence[str | int]) -> Any:
+    """The Python value at ``loc`` of the file's data (``None`` where it has none)."""
+    node = data
+    for part in loc:
+        if isinstance(part, int) and isinstance(node, list) and 0 <= part < len(node):
+            node = node[part]
+        elif isinstance(part, str) and isinstance(node, Mapping):
+            node = node.get(part)
+        else:
+            return None
+    return node
+
+
+def _is_point(loc: Sequence[str | int]) -> bool:
+    """Whether ``loc`` is a point entry: a UAV start, a target/threat position, an area corner."""
+    if not loc or loc[-1] not in _POINT_KEYS:
+        return False
+    return loc[0] == "area" if loc[-1] in ("min", "max") else len(loc) == 3
+
+
+def _merge_incomplete(errors: list[ErrorDetails], data: Any) -> list[ErrorDetails]:
+    """Fold "missing" errors inside one point (or the area) into one error on that point.
+
+    Pydantic reports ``position: [2000]`` as "missing item 1" of the tuple, ``{lat: 1}`` as
+    "missing key lon" and an area without ``max:`` as a missing key; the user wrote one
+    incomplete point, so it becomes one error (type ``point_length``, ``geo_incomplete``
+    or ``area_incomplete``) located at the point, reported once.
+    """
+    out: list[ErrorDetails] = []
+    seen: set[tuple[str, tuple[str | int, ...]]] = set()
+    for e in errors:
+        loc, parent = tuple(e["loc"]), tuple(e["loc"][:-1])
+        kind = None
+        if e["type"] == "missing" and loc:
+            if isinstance(loc[-1], int) and _is_point(parent):
+                kind = "point_length"
+            elif loc[-1] in ("lat", "lon") and (_is_point(parent) or parent == ("origin",)):
+                kind = "geo_incomplete"
+            elif parent == ("area",) and loc[-1] in ("min", "max"):
+                kind = "area_incomplete"
+        if kind is None:
+            out.append(e)
+            continue
+        if (kind, parent) in seen:
+            continue
+        seen.add((kind, parent))
+        merged: dict[str, Any] = {
+            "type": kind,
+            "loc": parent,
+            "msg": e["msg"],
+            "input": _value_at(data, parent),
+        }
+        out.append(merged)  # type: ignore[arg-type]
+    return out
+
+
+def _number_hint(text: str) -> str | None:
+    """How to write ``text`` so that YAML 1.1 (PyYAML) reads a number, or ``None``.
+
+    YAML 1.1 reads a float only with a '.' and, for an exponent, a sign: ``1e6`` and
+    ``1.0e6`` are strings, ``1.0e+6`` and ``1000000`` are numbers.
+    """
+    if text.strip().lower().lstrip("+-") in ("nan", "inf", "infinity"):
+        return None
+    try:
+        v = float(text)
+    except ValueError:
+        return None
+    if not math.isfinite(v):
+        return None
+    mant, exp = f"{v:.15e}".split("e")
+    mant = mant.rstrip("0")
+    sci = f"{mant}0" if mant.endswith(".") else mant
+    sci = f"{sci}e{int(exp):+d}"
+    if v.is_integer() and abs(v) < 1e16:
+        return f"{int(v)} or {sci}"
+    plain = repr(v)
+    return sci if "e" in plain else f"{plain} or {sci}"
+
+
+def _plain_scalar(doc: YamlDocument | None, loc: Sequence[str | int]) -> bool:
+    """Whether the entry at ``loc`` was written as a plain (unquoted) YAML scalar."""
+    node = doc.node(loc) if doc is not None else None
+    return isinstance(node, yaml.ScalarNode) and node.style is None
+
+
+def _message(
+    err: ErrorDetails, model: type[BaseModel], frame: str, doc: YamlDocument | None = None
+) -> tuple[str, str | None]:
+    """(problem, fix) for one pydantic error (or one merged by :func:`_merge_incomplete`)."""
     kind = err["type"]
     loc = err["loc"]
     value = err.get("input")
     ctx = err.get("ctx") or {}
     last = loc[-1] if loc else None
+
+    if kind == "point_length":
+        n = len(value) if isinstance(value, list | tuple) else 0
+        return f"{str(last)} needs two numbers [x, y] (got {n})", _POINT_HINT["local"]
+    if kind == "geo_incomplete":
+        have = [k for k in ("lat", "lon") if isinstance(value, Mapping) and k in value]
+        got = f"got only {have[0]}" if have else "got neither"
+        what = "origin" if loc == ("origin",) else str(last)
+        fix = f"write {_MAPPING_EXAMPLE['OriginEntry']}" if what == "origin" else None
+        return f"{what} needs both lat and lon ({got})", fix or _POINT_HINT["geodetic"]
+    if kind == "area_incomplete":
+        have = [k for k in ("min", "max") if isinstance(value, Mapping) and k in value]
+        got = f"got only {have[0]}" if have else "got neither"
+        missing = [k for k in ("min", "max") if k not in have]
+        corner = {"min": "min: <south-west corner>", "max": "max: <north-east corner>"}
+        return (
+            f"area needs both corners, min (south-west) and max (north-east) ({got})",
+            "add " + " and ".join(corner[k] for k in missing),
+        )
+    if kind in ("float_type", "int_type") and isinstance(value, str) and _plain_scalar(doc, loc):
+        hint = _number_hint(value)
+        if hint is not None and (kind == "float_type" or " or " in hint):
+            shown = hint if kind == "float_type" else hint.split(" or ")[0]
+            return f"YAML reads {value} as text, not a number", f"write {shown}"
 
     if kind == "extra_forbidden":
         parent = _model_at(model, loc[:-1])
@@ -211,8 +327,9 @@ def _message(err: ErrorDetails, model: type[BaseModel], frame: str) -> tuple[str
         what = "UAVs" if last == "uavs" else "targets"
         return f"the scenario has no {what}", _MISSING_FIX[str(last)]
     if kind in ("too_short", "too_long") and ctx.get("field_type") == "Tuple":
+        word = str(last)
         return (
-            f"expected 2 numbers [x, y], got {ctx.get('actual_length')}",
+            f"{word} needs two numbers [x, y] (got {ctx.get('actual_length')})",
             _POINT_HINT["local"],
         )
     if kind == "string_too_short":
@@ -237,17 +354,20 @@ def _message(err: ErrorDetails, model: type[BaseModel], frame: str) -> tuple[str
         fix = f"write {want}"
         if kind == "string_type" and last == "id" and value is not None:
             fix = f'write it in quotes, e.g. id: "{value}"'
+        elif kind == "float_type" and isinstance(value, str) and _plain_scalar(doc, loc):
+            fix = "write a number"
         elif kind == "float_type" and isinstance(value, str):
-            fix = "write the number without quotes"
+            hint = _number_hint(value) if "e" in value.lower() else None
+            fix = "write the number without quotes" + (f", as {hint}" if hint else "")
         return f"expected {want}, got {describe_value(value)}", fix
     return err["msg"], None
 
 
 def scenario_error(
     exc: ValidationError, doc: YamlDocument, model: type[BaseModel], frame: str
-) -> LocatedScenarioError:
+) -> ScenarioError:
     """The one-line error for the most relevant of ``exc``'s problems (see module notes)."""
-    errors = list(exc.errors())
+    errors = _merge_incomplete(list(exc.errors()), doc.data)
 
     def rank(e: ErrorDetails) -> tuple[int, int, int]:
         line, col = _mark(e, doc) or (10**9, 0)
@@ -255,13 +375,13 @@ def scenario_error(
 
     errors.sort(key=rank)
     first = errors[0]
-    problem, fix = _message(first, model, frame)
+    problem, fix = _message(first, model, frame, doc)
     if len(errors) > 1:
         n = len(errors) - 1
         problem += f" (and {n} more problem{'s' if n > 1 else ''})"
     mark = _mark(first, doc)
     loc = first["loc"][:-1] if first["type"] == "invalid_key" else first["loc"]
-    return LocatedScenarioError(
+    return ScenarioError(
         problem,
         file=doc.path,
         entry=entry_path(loc, doc.data) or None,

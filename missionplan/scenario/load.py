@@ -17,6 +17,9 @@ Decisions (gap-filling):
   edges sampled (parallels curve in the tangent plane, so the four corners alone would
   cut a sliver off); areas crossing the antimeridian are not supported.
 * The scenario's ``name`` defaults to the file name without its extension.
+* A threat outside ``area:`` loads with a :class:`ThreatOutsideAreaWarning` (one line
+  naming the first such threat): a SAM site just across the border still threatens, so
+  it is kept and counts in the eq. (2) risk.
 * ``mission: {end: rtl}`` without ``planner: {return_home: true}`` loads, with a
   :class:`RTLIgnoresThreatsWarning`: the autopilot flies RTL straight home, through any
   threat, since that leg was never planned.
@@ -33,21 +36,19 @@ import numpy as np
 from numpy.typing import NDArray
 from pydantic import ValidationError
 
+from missionplan.errors import RTLIgnoresThreatsWarning, ScenarioError, ThreatOutsideAreaWarning
 from missionplan.scenario import checks
 from missionplan.scenario.config import MissionConfig, Origin, ScenarioFile, VehicleConfig
 from missionplan.scenario.diagnostics import describe_value, scenario_error
 from missionplan.scenario.geodesy import MAX_RANGE_M, LocalFrame
 from missionplan.scenario.model import UAV, Area, Scenario, Target, Threat
 from missionplan.scenario.schema import GeoPoint, ScenarioDocument, document_model
-from missionplan.scenario.source import LocatedScenarioError, YamlDocument, read_yaml
+from missionplan.scenario.source import YamlDocument, read_yaml
 
+# RTLIgnoresThreatsWarning lives in missionplan.errors; re-exported here for compatibility.
 __all__ = ["load_scenario", "RTLIgnoresThreatsWarning"]
 
 _EDGE_SAMPLES = 33  # points per geodetic area edge when taking its local bounding box
-
-
-class RTLIgnoresThreatsWarning(UserWarning):
-    """``end: rtl`` without ``return_home``: the autopilot's straight RTL leg ignores threats."""
 
 
 def load_scenario(path: str | os.PathLike[str]) -> ScenarioFile:
@@ -75,10 +76,12 @@ def load_scenario(path: str | os.PathLike[str]) -> ScenarioFile:
     -----
     RTLIgnoresThreatsWarning
         ``mission.end`` is ``rtl`` but ``planner.return_home`` is false.
+    ThreatOutsideAreaWarning
+        A threat's centre lies outside ``area:`` (it is kept and still counts in the risk).
     """
     doc = read_yaml(path)
     if not isinstance(doc.data, dict):
-        raise LocatedScenarioError(
+        raise ScenarioError(
             f"the top level must be a mapping of keys, got {describe_value(doc.data)}",
             file=doc.path,
             line=1,
@@ -123,6 +126,9 @@ def _build(doc: YamlDocument, parsed: ScenarioDocument[Any]) -> ScenarioFile:
     checks.check_keep_out(doc, locs, labels, points, threat_xy, radius, threat_ids)
     if area is not None:
         checks.check_in_area(doc, locs, labels, points, area)
+        outside = checks.threats_outside_message(doc, threat_locs, threat_ids, threat_xy, area)
+        if outside is not None:
+            warnings.warn(ThreatOutsideAreaWarning(outside), stacklevel=3)
 
     name = parsed.name or Path(doc.path).stem
     scenario = Scenario(
@@ -161,7 +167,7 @@ def _build(doc: YamlDocument, parsed: ScenarioDocument[Any]) -> ScenarioFile:
                 "autopilot's straight RTL leg home ignores threats and keep-out circles; "
                 "set planner: {return_home: true} to plan the way back"
             ),
-            stacklevel=2,
+            stacklevel=3,
         )
     return ScenarioFile(
         path=doc.path,

@@ -5,14 +5,22 @@ YAML into a one-line :class:`~missionplan.errors.ScenarioError`. The YAML is par
 into a composed node tree (which knows each entry's line and column) and the plain Python
 data built from it, so later errors can point at ``line:column`` of the offending entry.
 
+Every failure is a :class:`~missionplan.errors.ScenarioError` with ``line``/``column``
+where known (printed ``file:line:column: ...``): PyYAML's reader error for a character
+YAML refuses (a control character, a NUL byte), scanner/parser/composer/constructor
+errors, and even a ``RecursionError`` from absurdly deep nesting. Nothing else escapes
+(a hypothesis test feeds random bytes to the loader).
+
 Decisions: files must be UTF-8 (a BOM is accepted); a file holding more than one YAML
 document is refused; a mapping with the same key twice is refused (PyYAML would silently
-keep the last one, hiding a typo such as two ``speed:`` lines).
+keep the last one, hiding a typo such as two ``speed:`` lines); tags (``!!python/...``)
+are refused by the safe loader and reported as such, not as a syntax error.
 """
 
 from __future__ import annotations
 
 import os
+import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -21,38 +29,7 @@ import yaml
 
 from missionplan.errors import ScenarioError
 
-__all__ = ["YamlDocument", "read_yaml", "LocatedScenarioError"]
-
-
-class LocatedScenarioError(ScenarioError):
-    """A :class:`ScenarioError` that also knows the line and column (1-based) in the file.
-
-    Its one line reads ``file:line:column: entry: problem; fix``, the form editors and
-    terminals turn into a link to the spot.
-    """
-
-    def __init__(
-        self,
-        problem: str,
-        *,
-        file: str | None = None,
-        entry: str | None = None,
-        fix: str | None = None,
-        line: int | None = None,
-        column: int | None = None,
-    ) -> None:
-        self.line = line
-        self.column = column
-        super().__init__(problem, file=file, entry=entry, fix=fix)
-
-    def one_line(self) -> str:
-        """``file:line:column: entry: problem; fix`` with the missing parts left out."""
-        where = self.file
-        if where and self.line is not None:
-            where = f"{where}:{self.line}" + (f":{self.column}" if self.column else "")
-        parts = [p for p in (where, self.entry) if p]
-        head = ": ".join([*parts, self.problem])
-        return f"{head}; {self.fix}" if self.fix else head
+__all__ = ["YamlDocument", "read_yaml"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,6 +54,18 @@ class YamlDocument:
             node = child
         m = node.start_mark
         return (m.line + 1, m.column + 1) if m is not None else None
+
+    def node(self, loc: Sequence[str | int]) -> yaml.Node | None:
+        """The node of the entry at ``loc`` exactly, or ``None`` if the file has no such entry.
+
+        Lets messages depend on how a value was written (e.g. a quoted or a plain scalar).
+        """
+        node: yaml.Node | None = self.root
+        for part in loc:
+            if node is None:
+                return None
+            node = _child(node, part)
+        return node
 
     def key_mark(self, loc: Sequence[str | int]) -> tuple[int, int] | None:
         """Like :meth:`mark`, but for a mapping entry point at its key (e.g. an unknown key)."""
@@ -125,8 +114,11 @@ def read_yaml(path: str | os.PathLike[str]) -> YamlDocument:
             file=name,
             fix="start it with 'version: 1' and list uavs:, targets: and threats:",
         )
-    loader = yaml.SafeLoader(text)
+    loader: yaml.SafeLoader | None = None
     try:
+        # Inside the try: the reader checks every character up front, and a control
+        # character raises its ReaderError from the constructor.
+        loader = yaml.SafeLoader(text)
         root = loader.get_single_node()
         if root is None:
             raise ScenarioError(
@@ -136,19 +128,17 @@ def read_yaml(path: str | os.PathLike[str]) -> YamlDocument:
             )
         _reject_duplicate_keys(name, root)
         data = loader.construct_document(root)
+    except yaml.reader.ReaderError as exc:
+        raise _reader_error(name, text, exc) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         problem = " ".join(str(p) for p in (exc.context, exc.problem) if p)
-        raise LocatedScenarioError(
-            f"YAML syntax error: {problem}",
+        raise ScenarioError(
+            f"{_syntax_kind(exc)}: {' '.join(problem.split())}",
             file=name,
             line=mark.line + 1 if mark else None,
             column=mark.column + 1 if mark else None,
-            fix=(
-                "keep one scenario per file (remove the '---' line)"
-                if "single document" in problem
-                else "check the indentation, colons and quotes at that spot"
-            ),
+            fix=_syntax_fix(exc, problem),
         ) from None
     except yaml.YAMLError as exc:
         raise ScenarioError(
@@ -156,9 +146,62 @@ def read_yaml(path: str | os.PathLike[str]) -> YamlDocument:
             file=name,
             fix="check the file is a YAML scenario",
         ) from None
+    except RecursionError:
+        raise ScenarioError(
+            "the YAML is nested too deeply to read",
+            file=name,
+            fix="flatten the file: a scenario needs only a few levels of nesting",
+        ) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     return YamlDocument(path=name, data=data, root=root)
+
+
+def _syntax_kind(exc: yaml.MarkedYAMLError) -> str:
+    """``YAML syntax error`` for the scanner and parser, ``YAML error`` for the constructor."""
+    return (
+        "YAML error"
+        if isinstance(exc, yaml.constructor.ConstructorError)
+        else ("YAML syntax error")
+    )
+
+
+def _syntax_fix(exc: yaml.MarkedYAMLError, problem: str) -> str:
+    """What to do about a marked YAML error, by its kind."""
+    if "single document" in problem:
+        return "keep one scenario per file (remove the '---' line)"
+    if isinstance(exc, yaml.constructor.ConstructorError):
+        if "tag" in problem:
+            return "remove the '!' tag: a scenario file holds plain YAML data"
+        return "write keys as plain names, e.g. speed:"
+    return "check the indentation, colons and quotes at that spot"
+
+
+def _reader_error(name: str, text: str, exc: yaml.reader.ReaderError) -> ScenarioError:
+    """The one-line error for a character YAML refuses (a control character, a NUL byte).
+
+    PyYAML reports a position in the text; we turn it into a 1-based line and column.
+    """
+    pos = max(0, min(int(exc.position), len(text)))
+    line = text.count("\n", 0, pos) + 1
+    column = pos - (text.rfind("\n", 0, pos) + 1) + 1
+    code = exc.character if isinstance(exc.character, int) else ord(text[pos : pos + 1] or "?")
+    if code == 0:
+        what = "a NUL byte (U+0000)"
+    elif unicodedata.category(chr(code)) == "Cc":
+        what = f"the control character U+{code:04X}"
+    else:
+        what = f"the character U+{code:04X}"
+    escape = f"\\x{code:02x}" if code <= 0xFF else f"\\u{code:04x}"
+    return ScenarioError(
+        f"contains {what}, which YAML does not allow",
+        file=name,
+        line=line,
+        column=column,
+        fix="delete it (often a stray byte from a binary file or a copy-paste), or write it "
+        f'as the escape "{escape}" inside double quotes',
+    )
 
 
 def _read_text(name: str) -> str:
@@ -185,7 +228,7 @@ def _read_text(name: str) -> str:
         return raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = raw[: exc.start].count(b"\n") + 1
-        raise LocatedScenarioError(
+        raise ScenarioError(
             "is not UTF-8 text",
             file=name,
             line=line,
@@ -207,7 +250,7 @@ def _reject_duplicate_keys(name: str, node: yaml.Node) -> None:
                 if isinstance(k, yaml.ScalarNode):
                     if k.value in seen:
                         first = seen[k.value].start_mark.line + 1
-                        raise LocatedScenarioError(
+                        raise ScenarioError(
                             f"key '{k.value}' appears twice in the same mapping "
                             f"(first on line {first})",
                             file=name,

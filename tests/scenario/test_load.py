@@ -14,7 +14,7 @@ import pytest
 import yaml
 from pyproj import Geod
 
-from missionplan.errors import ScenarioError
+from missionplan.errors import ScenarioError, ThreatOutsideAreaWarning
 from missionplan.scenario.config import Origin, VehicleConfig
 from missionplan.scenario.load import RTLIgnoresThreatsWarning, load_scenario
 from missionplan.scenario.params import PlannerParams
@@ -59,6 +59,11 @@ def _geo(mutate: Callable[[Doc, Doc], Doc]) -> Callable[[Doc, Doc], Doc]:
     return lambda _d, g: mutate(g, g)
 
 
+_MINIMAL = (
+    "version: 1\norigin: {lat: 47, lon: 8}\nuavs: [{id: a, start: [0, 0]}]\n"
+    "targets: [{id: t, position: [10, 10]}]\n"
+)
+
 BAD_CASES = [
     pytest.param(
         _text("version: 1\nuavs: [\n  {id: a, start: [0, 0]\ntargets: []\n"),
@@ -71,6 +76,72 @@ BAD_CASES = [
         ["YAML syntax error", ".yaml:3:1"],
         None,
         id="yaml-tab",
+    ),
+    pytest.param(
+        _text("version: 1\nname: \x07x\n"),
+        ["contains the control character U+0007, which YAML does not allow", ".yaml:2:7:"],
+        None,
+        id="yaml-control-character",
+    ),
+    pytest.param(
+        _text("version: 1\nuavs: []\nname: ab\x00\n"),
+        ["contains a NUL byte", ".yaml:3:9:", "delete it"],
+        None,
+        id="yaml-nul-byte",
+    ),
+    pytest.param(
+        _text("version: 1\nname: !!python/object/apply:os.system [ls]\n"),
+        ["YAML error: could not determine a constructor", "remove the '!' tag"],
+        None,
+        id="yaml-python-tag",
+    ),
+    pytest.param(
+        _text(_MINIMAL + "vehicle: {altitude: 1e6}\n"),
+        ["YAML reads 1e6 as text, not a number", "write 1000000 or 1.0e+6", ".yaml:5:"],
+        "vehicle.altitude",
+        id="exponent-unquoted",
+    ),
+    pytest.param(
+        _text(_MINIMAL + "planner: {theta_r: 1e-9}\n"),
+        ["YAML reads 1e-9 as text", "write 1.0e-9"],
+        "planner.theta_r",
+        id="exponent-unquoted-small",
+    ),
+    pytest.param(
+        _text(_MINIMAL + "vehicle: {altitude: '1e6'}\n"),
+        ["got string '1e6'", "without quotes, as 1000000 or 1.0e+6"],
+        "vehicle.altitude",
+        id="exponent-quoted",
+    ),
+    pytest.param(
+        _set(("targets", 0, "position"), [2000]),
+        ["position needs two numbers [x, y] (got 1)", "write it as [x, y]"],
+        "targets[0] (id t1).position",
+        id="position-1-number",
+    ),
+    pytest.param(
+        _set(("area", "min"), [0]),
+        ["min needs two numbers [x, y] (got 1)"],
+        "area.min",
+        id="area-corner-1-number",
+    ),
+    pytest.param(
+        _set(("area",), {"min": [0, 0]}),
+        ["area needs both corners", "(got only min)", "add max: <north-east corner>"],
+        "area",
+        id="area-without-max",
+    ),
+    pytest.param(
+        _geo(_set(("targets", 0, "position"), {"lat": 36.8})),
+        ["position needs both lat and lon (got only lat)", "{lat: 47.39, lon: 8.54}"],
+        "targets[0] (id t1).position",
+        id="geo-point-without-lon",
+    ),
+    pytest.param(
+        _set(("origin",), {"lon": 8.5}),
+        ["origin needs both lat and lon (got only lon)", "write origin: {lat:"],
+        "origin",
+        id="origin-without-lat",
     ),
     pytest.param(
         _set(("uav",), []),
@@ -92,7 +163,7 @@ BAD_CASES = [
     ),
     pytest.param(
         _set(("uavs", 1, "speed"), "fast"),
-        ["expected a number, got string 'fast'"],
+        ["expected a number, got string 'fast'; write a number"],
         "uavs[1] (id bravo).speed",
         id="speed-string",
     ),
@@ -122,7 +193,7 @@ BAD_CASES = [
     ),
     pytest.param(
         _set(("targets", 2, "position"), [1, 2, 3]),
-        ["expected 2 numbers [x, y], got 3"],
+        ["position needs two numbers [x, y] (got 3)"],
         "targets[2] (id t3).position",
         id="position-3-numbers",
     ),
@@ -388,6 +459,26 @@ def test_bad_input_is_one_line_scenario_error(
     assert info.value.exit_code == 2
 
 
+@pytest.mark.parametrize(
+    "mutate",
+    [
+        _set(("targets", 0, "position"), []),
+        _set(("area",), {}),
+        _geo(_set(("targets", 0, "position"), {})),
+    ],
+    ids=["local-empty", "area-empty", "geo-empty"],
+)
+def test_incomplete_point_is_one_problem(
+    base: Doc, geo_base: Doc, write: Writer, mutate: Callable[[Doc, Doc], Any]
+) -> None:
+    """An incomplete point or area is one problem in the user's terms, not missing keys."""
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(write(mutate(base, geo_base)))
+    msg = str(info.value)
+    assert "needs" in msg and "(got " in msg, msg
+    assert "missing required key" not in msg and "more problem" not in msg, msg
+
+
 def test_not_utf8_is_refused(write: Writer) -> None:
     """A file that is not UTF-8 text is a one-line error naming its line."""
     path = write("x")
@@ -508,10 +599,50 @@ def test_point_on_keep_out_boundary_is_allowed(base: Doc, write: Writer) -> None
     assert load_scenario(write(base)).scenario.targets[1].position == (5800.0, 5000.0)
 
 
-def test_threat_outside_area_is_allowed(base: Doc, write: Writer) -> None:
-    """Threats may lie outside the planning area (they still shape the risk inside)."""
+def test_threat_outside_area_loads_with_a_warning(base: Doc, write: Writer) -> None:
+    """A threat outside the area is kept, with one warning line naming the entry."""
     base["threats"][1]["position"] = [-2000, 12000]
-    assert load_scenario(write(base)).scenario.threats[1].position == (-2000.0, 12000.0)
+    with pytest.warns(ThreatOutsideAreaWarning) as record:
+        sf = load_scenario(write(base))
+    assert sf.scenario.threats[1].position == (-2000.0, 12000.0)
+    assert len(record) == 1
+    msg = str(record[0].message)
+    assert "\n" not in msg
+    assert (
+        ".yaml:" in msg and "threats[1] (id sam2).position: threat sam2 lies 2828 m outside" in msg
+    )
+    assert "still counts in the risk" in msg
+
+
+def test_several_threats_outside_area_are_one_warning(base: Doc, write: Writer) -> None:
+    """Several threats outside the area give one line: the first named, the rest counted."""
+    base["threats"] += [{"id": f"far{i}", "position": [20000 + i, 5000]} for i in range(7)]
+    with pytest.warns(ThreatOutsideAreaWarning) as record:
+        load_scenario(write(base))
+    assert len(record) == 1
+    msg = str(record[0].message)
+    assert "threats[2] (id far0).position" in msg and "(6 more threats outside: far1," in msg
+    assert "far5, ..." in msg and "far6" not in msg
+
+
+def test_threats_inside_area_or_without_area_do_not_warn(base: Doc, write: Writer) -> None:
+    """Threats inside the area, or anywhere when no area is given, load silently."""
+    plain = write(base)
+    base["threats"][1]["position"] = [-2000, 12000]
+    del base["area"]
+    no_area = write(base)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        load_scenario(plain)
+        load_scenario(no_area)
+
+
+def test_rtl_warning_class_lives_in_errors() -> None:
+    """RTLIgnoresThreatsWarning is the errors module's class, still importable from load."""
+    from missionplan import errors
+
+    assert RTLIgnoresThreatsWarning is errors.RTLIgnoresThreatsWarning
+    assert issubclass(RTLIgnoresThreatsWarning, UserWarning)
 
 
 def test_rtl_without_return_home_warns(base: Doc, write: Writer) -> None:

@@ -72,8 +72,13 @@ def use_km(extent_m: float) -> bool:
     return extent_m >= KM_THRESHOLD
 
 
-def set_metric_axes(ax: Axes, extent_m: float) -> None:
-    """Equal aspect, metre data with m or km tick labels, east/north axis titles."""
+def set_metric_axes(ax: Axes, extent_m: float, reference: str = "origin") -> None:
+    """Equal aspect, metre data with m or km tick labels, east/north axis titles.
+
+    ``reference`` names the point (0, 0) stands for, so the axis titles stay true: the
+    scenario's ``"origin"`` (the local frame's tangent point) when it is known, else e.g.
+    ``"plan centre"`` (a build folder that does not record the origin).
+    """
     ax.set_aspect("equal", adjustable="box")
     if use_km(extent_m):
         fmt = FuncFormatter(lambda v, _pos: f"{v / 1000:g}")
@@ -82,5 +87,5 @@ def set_metric_axes(ax: Axes, extent_m: float) -> None:
         unit = "km"
     else:
         unit = "m"
-    ax.set_xlabel(f"east of origin ({unit})")
-    ax.set_ylabel(f"north of origin ({unit})")
+    ax.set_xlabel(f"east of {reference} ({unit})")
+    ax.set_ylabel(f"north of {reference} ({unit})")

@@ -10,16 +10,39 @@ from matplotlib.axes import Axes
 from matplotlib.lines import Line2D
 
 from missionplan.missions.plan import Plan
-from missionplan.plotting._style import get_ax, set_metric_axes
+from missionplan.plotting._style import LABEL_LIMIT, get_ax, set_metric_axes
 from missionplan.plotting.plot_risk import plot_risk
 from missionplan.plotting.plot_routes import plot_routes
 from missionplan.plotting.plot_threats import plot_threats
 from missionplan.plotting.plot_waypoint_graph import plot_waypoint_graph
 
-__all__ = ["plot_plan", "LAYERS", "METHOD_LABELS", "plan_title"]
+__all__ = ["plot_plan", "LAYERS", "METHOD_LABELS", "plan_title", "legend_layout", "LEGEND_ROWS"]
 
 LAYERS: tuple[str, ...] = ("risk", "graph", "reg", "threats", "routes", "numbers")
 METHOD_LABELS: dict[str, str] = {"te": "TE", "pe": "PE", "two-stage": "Two-Stage"}
+
+
+# Gap filled: at most this many legend lines per column. 34 lines of 7 pt text fill about
+# two thirds of the 8 in figure height, so 50 UAVs (+ the symbol entries) take two columns
+# of 28 rather than three of 25 beside a half-empty right margin.
+LEGEND_ROWS = 34
+
+
+def legend_layout(n_entries: int) -> tuple[int, float]:
+    """``(columns, font size in pt)`` of a legend with ``n_entries`` lines.
+
+    Columns are filled evenly, at most :data:`LEGEND_ROWS` lines each; the font drops from
+    8 pt (up to 16 lines: a few UAVs, read at a glance) to 7 pt, and to 6.5 pt from three
+    columns on (more than 68 lines), where width matters more than size.
+    """
+    ncol = max(1, math.ceil(n_entries / LEGEND_ROWS))
+    if n_entries <= 16:
+        size = 8.0
+    elif ncol <= 2:
+        size = 7.0
+    else:
+        size = 6.5
+    return ncol, size
 
 
 def plan_title(plan: Plan) -> str:
@@ -36,6 +59,9 @@ def plot_plan(
     layers: Iterable[str] = LAYERS,
     speeds: Mapping[str, float] | None = None,
     legend: bool = True,
+    durations: Mapping[str, float] | None = None,
+    reference: str = "origin",
+    note: str | None = None,
 ) -> Axes:
     """Draw ``plan`` on ``ax`` layer by layer, with a title, legend and metric axes.
 
@@ -45,7 +71,13 @@ def plot_plan(
     ``reg`` are skipped when the plan has no waypoint graph (Euclidean FPG).
 
     The legend sits outside the axes on the right, one line per UAV with its length and,
-    when ``speeds`` are given, its duration; it wraps into columns of 25 entries.
+    when ``durations`` (UAV id → s) or ``speeds`` (UAV id → m/s) are given, its duration
+    (``"u1 49.8 km · 0:47 h"``, :func:`route_label`); :func:`legend_layout` picks its
+    columns and font size so both numbers stay on every line at 50 UAVs.
+
+    ``reference`` names the point the axes count from (``"origin"``, the scenario's local
+    frame origin, or ``"plan centre"`` when that is unknown); ``note`` is a small grey line
+    under the title, e.g. saying which layers a build folder cannot supply.
     """
     chosen = set(layers)
     unknown = chosen - set(LAYERS)
@@ -69,7 +101,13 @@ def plot_plan(
         many = len(scenario.threats) > 500
         plot_threats(scenario, ax=ax, marker_size=8.0 if many else 30.0)
     if "routes" in chosen:
-        plot_routes(plan, ax=ax, speeds=speeds, numbers=None if "numbers" in chosen else False)
+        plot_routes(
+            plan,
+            ax=ax,
+            speeds=speeds,
+            durations=durations,
+            numbers=None if "numbers" in chosen else False,
+        )
     # The view is the area grown to every flown point: a route may leave the area through
     # a Voronoi vertex outside it, and it must not be cut off.
     pts = [np.array([[area.min_x, area.min_y], [area.max_x, area.max_y]])]
@@ -79,8 +117,19 @@ def plot_plan(
     pad = 0.02 * float(max(hi - lo))
     ax.set_xlim(lo[0] - pad, hi[0] + pad)
     ax.set_ylim(lo[1] - pad, hi[1] + pad)
-    set_metric_axes(ax, max(area.width, area.height))
-    ax.set_title(plan_title(plan), fontsize=11)
+    set_metric_axes(ax, max(area.width, area.height), reference=reference)
+    ax.set_title(plan_title(plan), fontsize=11, pad=16.0 if note else 6.0)
+    if note:
+        ax.text(
+            0.5,
+            1.008,
+            note,
+            transform=ax.transAxes,
+            ha="center",
+            va="bottom",
+            fontsize=7.5,
+            color="0.35",
+        )
     if legend:
         handles, labels = ax.get_legend_handles_labels()
         if "routes" in chosen and plan.routes:
@@ -88,17 +137,22 @@ def plot_plan(
                 Line2D([], [], ls="none", marker="s", mfc="white", mec="black", ms=7),
                 Line2D([], [], ls="none", marker="o", mfc="white", mec="black", ms=5),
             ]
-            labels += ["UAV start", "target (number: visiting order)"]
+            numbered = "numbers" in chosen and len(scenario.targets) <= LABEL_LIMIT
+            labels += ["UAV start", "target (number: visiting order)" if numbered else "target"]
         if handles:
-            ncol = max(1, math.ceil(len(handles) / 25))
+            ncol, size = legend_layout(len(handles))
             ax.legend(
                 handles,
                 labels,
                 loc="upper left",
                 bbox_to_anchor=(1.01, 1.0),
-                fontsize=7 if len(handles) > 12 else 8,
+                fontsize=size,
                 ncol=ncol,
                 frameon=False,
                 borderaxespad=0.0,
+                handlelength=1.5,
+                handletextpad=0.5,
+                columnspacing=1.2,
+                labelspacing=0.35,
             )
     return ax

@@ -11,24 +11,35 @@ from matplotlib.axes import Axes
 from missionplan.missions.plan import Plan
 from missionplan.plotting._style import LABEL_LIMIT, get_ax, uav_colours
 
-__all__ = ["plot_routes", "route_label"]
+__all__ = ["plot_routes", "route_label", "hours_minutes"]
 
 
-def route_label(plan: Plan, index: int, speed: float | None) -> str:
-    """Legend text of route ``index``: ``"u1  52.3 km  1:12 h"``, or the length alone.
+def hours_minutes(seconds: float) -> str:
+    """``seconds`` as ``"h:mm h"`` rounded to the minute: 2820 s → ``"0:47 h"``."""
+    minutes = int(round(seconds / 60.0))
+    return f"{minutes // 60}:{minutes % 60:02d} h"
 
-    The duration is λ_i / speed plus the service times of the route's targets (the paper's
-    optional task performance time, §1.1), shown as h:mm, when the UAV's speed is known.
+
+def route_label(
+    plan: Plan, index: int, speed: float | None = None, duration: float | None = None
+) -> str:
+    """Legend text of route ``index``: ``"u1 49.8 km · 0:47 h"``, or the length alone.
+
+    The duration is ``duration`` (seconds, e.g. ``summary.json``'s ``duration_s``) when
+    given, else λ_i / ``speed`` plus the service times of the route's targets (the paper's
+    optional task performance time, §1.1) when the speed is known; without either only the
+    length is shown. Gap filled: the label is kept this short (one space, a middle dot, h:mm)
+    so 50 UAVs fit the legend in two columns with both numbers on every line.
     """
     route = plan.routes[index]
-    text = f"{route.uav_id}  {route.length / 1000:.1f} km"
-    if speed and speed > 0:
+    text = f"{route.uav_id} {route.length / 1000:.1f} km"
+    if duration is None and speed is not None and speed > 0:
         service = {t.id: t.service_time for t in plan.scenario.targets}
-        seconds = route.length / speed + sum(service[t] for t in route.target_ids)
-        minutes = int(round(seconds / 60))
-        text += f"  {minutes // 60}:{minutes % 60:02d} h"
+        duration = route.length / speed + sum(service[t] for t in route.target_ids)
+    if duration is not None:
+        text += f" · {hours_minutes(duration)}"
     if not route.target_ids:
-        text += "  (idle)"
+        text += " (idle)"
     return text
 
 
@@ -37,6 +48,7 @@ def plot_routes(
     ax: Axes | None = None,
     speeds: Mapping[str, float] | None = None,
     numbers: bool | None = None,
+    durations: Mapping[str, float] | None = None,
 ) -> Axes:
     """Draw every route's polyline, start (square) and targets (dots numbered 1, 2, ...).
 
@@ -51,12 +63,15 @@ def plot_routes(
         Axes to draw on; a new figure when ``None``.
     speeds:
         UAV id → cruise speed (m/s), for durations in the legend.
+    durations:
+        UAV id → mission duration (s), used as is in the legend (wins over ``speeds``).
     numbers:
         Write each target's visiting order beside it; default: only when the scenario has
         at most ``LABEL_LIMIT`` targets (above that they overlap).
     """
     ax = get_ax(ax)
     speeds = speeds or {}
+    durations = durations or {}
     n_targets = len(plan.scenario.targets)
     if numbers is None:
         numbers = n_targets <= LABEL_LIMIT
@@ -89,7 +104,7 @@ def plot_routes(
             lw=line_width,
             zorder=4,
             solid_joinstyle="round",
-            label=route_label(plan, i, speeds.get(route.uav_id)),
+            label=route_label(plan, i, speeds.get(route.uav_id), durations.get(route.uav_id)),
         )
         ax.scatter(
             line[0, 0],

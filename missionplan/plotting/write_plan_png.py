@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import io
-import math
 import os
 import tempfile
 from collections.abc import Iterable, Mapping
@@ -13,12 +12,15 @@ from typing import TYPE_CHECKING
 import matplotlib.pyplot as plt
 
 from missionplan.missions.plan import Plan
-from missionplan.plotting.plot_plan import LAYERS, plot_plan
+from missionplan.plotting.plot_plan import LAYERS, legend_layout, plot_plan
 
 if TYPE_CHECKING:
     from missionplan.scenario.config import ScenarioFile
 
-__all__ = ["render_plan_png", "write_plan_png"]
+__all__ = ["render_plan_png", "write_plan_png", "COLUMN_WIDTH_IN"]
+
+# Width (inches) one legend column of "u50 63.4 km · 0:54 h" at 7 pt needs beside the map.
+COLUMN_WIDTH_IN = 1.9
 
 
 def render_plan_png(
@@ -27,21 +29,37 @@ def render_plan_png(
     dpi: int = 150,
     layers: Iterable[str] = LAYERS,
     speeds: Mapping[str, float] | None = None,
+    *,
+    durations: Mapping[str, float] | None = None,
+    reference: str = "origin",
+    note: str | None = None,
 ) -> bytes:
     """Render :func:`plot_plan` as PNG bytes (same bytes for the same plan).
 
-    The figure widens with the number of legend columns (25 entries each) so the map
-    itself keeps its size, and is cropped to its contents so the legend is never cut.
-    Speeds for the legend's durations come from ``scenario_file.vehicles`` (UAV id →
-    :class:`VehicleConfig`) when given, else from ``speeds`` (UAV id → m/s).
+    The figure widens by :data:`COLUMN_WIDTH_IN` per legend column (as laid out by
+    :func:`~missionplan.plotting.plot_plan.legend_layout`) so the map itself keeps its
+    size, and is cropped to its contents so the legend is never cut. Speeds for the
+    legend's durations come from ``scenario_file.vehicles`` (UAV id →
+    :class:`VehicleConfig`) when given, else from ``speeds`` (UAV id → m/s); ``durations``
+    (UAV id → s) win over both. ``reference`` and ``note`` go to :func:`plot_plan`.
     """
     speeds = dict(speeds or {})
     if scenario_file is not None:
         speeds = {uid: float(v.speed) for uid, v in scenario_file.vehicles.items()}
-    ncol = max(1, math.ceil((len(plan.routes) + 5) / 25))
-    fig, ax = plt.subplots(figsize=(8.5 + 2.3 * ncol, 8.0), layout="constrained")
+    fig, ax = plt.subplots(figsize=(8.5 + COLUMN_WIDTH_IN, 8.0), layout="constrained")
     try:
-        plot_plan(plan, ax=ax, layers=layers, speeds=speeds)
+        plot_plan(
+            plan,
+            ax=ax,
+            layers=layers,
+            speeds=speeds,
+            durations=durations,
+            reference=reference,
+            note=note,
+        )
+        leg = ax.get_legend()
+        ncol = legend_layout(len(leg.get_texts()))[0] if leg is not None else 0
+        fig.set_size_inches(8.5 + COLUMN_WIDTH_IN * max(ncol, 1), 8.0)
         buf = io.BytesIO()
         fig.savefig(
             buf,
@@ -63,13 +81,26 @@ def write_plan_png(
     dpi: int = 150,
     layers: Iterable[str] = LAYERS,
     speeds: Mapping[str, float] | None = None,
+    *,
+    durations: Mapping[str, float] | None = None,
+    reference: str = "origin",
+    note: str | None = None,
 ) -> Path:
     """Write :func:`render_plan_png` to ``path`` and return the path.
 
     The file is written to a temporary name beside ``path`` and renamed, so a reader
     never sees half a PNG.
     """
-    data = render_plan_png(plan, scenario_file, dpi=dpi, layers=layers, speeds=speeds)
+    data = render_plan_png(
+        plan,
+        scenario_file,
+        dpi=dpi,
+        layers=layers,
+        speeds=speeds,
+        durations=durations,
+        reference=reference,
+        note=note,
+    )
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(suffix=".png", dir=out.parent, prefix=f".{out.name}.")

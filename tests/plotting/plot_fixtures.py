@@ -73,3 +73,52 @@ def hand_plan(
         waypoint_graph=wg,
     )
     return assemble_plan(sc, PlannerParams(), 0, fpg, routes or [[0, 1], [2]])
+
+
+def crowded_plan(n_uavs: int = 50, n_targets: int = 500, seed: int = 7) -> Plan:
+    """A plan of ``n_uavs`` straight-line routes over ``n_targets`` random targets (no FPG).
+
+    Built directly from :class:`Route` (no planner) so a 50-UAV legend test stays fast;
+    the last UAV is left idle to exercise the idle label.
+    """
+    from missionplan.missions.plan import Route
+
+    rng = np.random.default_rng(seed)
+    size = 60_000.0
+    starts = rng.uniform(0.0, size, (n_uavs, 2))
+    spots = rng.uniform(0.0, size, (n_targets, 2))
+    sc = Scenario(
+        uavs=tuple(UAV(f"u{i + 1}", (float(x), float(y))) for i, (x, y) in enumerate(starts)),
+        targets=tuple(
+            Target(f"t{j + 1}", (float(x), float(y)), service_time=30.0 * (j % 3))
+            for j, (x, y) in enumerate(spots)
+        ),
+        threats=(Threat("d1", (size / 2, size / 2)),),
+        area=Area(0.0, 0.0, size, size),
+        name="crowded",
+    )
+    owner = np.arange(n_targets) % max(1, n_uavs - 1)
+    routes = []
+    for i in range(n_uavs):
+        mine = np.flatnonzero(owner == i) if i < n_uavs - 1 else np.zeros(0, int)
+        line = np.vstack([starts[i : i + 1], spots[mine]])
+        legs = tuple(float(v) for v in np.hypot(*np.diff(line, axis=0).T))
+        routes.append(
+            Route(
+                sc.uavs[i].id,
+                tuple(sc.targets[j].id for j in mine),
+                line,
+                ("start",) + ("target",) * len(mine),
+                (None,) + tuple(sc.targets[j].id for j in mine),
+                legs,
+                (0.0,) * len(legs),
+            )
+        )
+    return Plan(
+        scenario=sc,
+        params=PlannerParams(),
+        seed=seed,
+        routes=tuple(routes),
+        thresholds=Thresholds(1.0, 1e5, 1e5, 1e5, 1000.0),
+        fpg=None,  # type: ignore[arg-type]
+    )

@@ -5,11 +5,13 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from matplotlib.collections import LineCollection
-from plot_fixtures import hand_plan
+from plot_fixtures import crowded_plan, hand_plan
 
-from missionplan.plotting.plot_plan import plan_title, plot_plan
-from missionplan.plotting.plot_routes import route_label
+from missionplan.plotting.plot_plan import LEGEND_ROWS, legend_layout, plan_title, plot_plan
+from missionplan.plotting.plot_routes import hours_minutes, route_label
 
 
 def test_legend_lists_each_uav_with_its_length() -> None:
@@ -87,4 +89,105 @@ def test_equal_aspect() -> None:
     """Metres east and north are drawn to the same scale."""
     ax = plot_plan(hand_plan())
     assert ax.get_aspect() == 1.0
+    plt.close(ax.figure)
+
+
+def _legend_texts(ax) -> list[str]:
+    return [t.get_text() for t in ax.get_legend().get_texts()]
+
+
+def test_legend_at_50_uavs_has_length_and_duration_for_every_uav() -> None:
+    """At 50 UAVs / 500 targets every UAV's legend line has its km and its h:mm."""
+    plan = crowded_plan()
+    speeds = {r.uav_id: 15.0 for r in plan.routes}
+    ax = plot_plan(plan, speeds=speeds)
+    texts = _legend_texts(ax)
+    service = {t.id: t.service_time for t in plan.scenario.targets}
+    for r in plan.routes:
+        seconds = r.length / 15.0 + sum(service[t] for t in r.target_ids)
+        want = f"{r.uav_id} {r.length / 1000:.1f} km · {hours_minutes(seconds)}"
+        assert sum(t.startswith(want) for t in texts) == 1, want
+    plt.close(ax.figure)
+
+
+def test_legend_at_50_uavs_takes_durations_from_the_mapping() -> None:
+    """Given durations (s) per UAV, each of the 50 legend lines shows its own."""
+    plan = crowded_plan()
+    durations = {r.uav_id: 600.0 + 60.0 * i for i, r in enumerate(plan.routes)}
+    ax = plot_plan(plan, durations=durations, layers=["routes"])
+    texts = _legend_texts(ax)
+    for r in plan.routes:
+        line = next(t for t in texts if t.split(" ")[0] == r.uav_id)
+        assert f"· {hours_minutes(durations[r.uav_id])}" in line
+    plt.close(ax.figure)
+
+
+def test_legend_at_50_uavs_is_two_columns_of_small_type() -> None:
+    """50 UAV lines plus the symbol entries fit two columns at 7 pt, not three."""
+    plan = crowded_plan()
+    ax = plot_plan(plan, speeds={r.uav_id: 15.0 for r in plan.routes})
+    legend = ax.get_legend()
+    n = len(legend.get_texts())
+    assert 50 < n <= 2 * LEGEND_ROWS
+    assert legend_layout(n) == (2, 7.0)
+    assert {t.get_fontsize() for t in legend.get_texts()} == {7.0}
+    plt.close(ax.figure)
+
+
+@given(st.integers(min_value=0, max_value=400))
+def test_legend_layout_uses_the_fewest_columns_that_hold_every_line(n: int) -> None:
+    """Columns hold all lines at most LEGEND_ROWS each, and one fewer would not."""
+    ncol, size = legend_layout(n)
+    assert ncol * LEGEND_ROWS >= n
+    assert ncol == 1 or (ncol - 1) * LEGEND_ROWS < n
+    assert 6.0 <= size <= 8.0
+
+
+def test_duration_mapping_wins_over_speed() -> None:
+    """An explicit duration in seconds is shown as is, abbreviated h:mm."""
+    plan = hand_plan()
+    assert route_label(plan, 0, speed=1.0, duration=2820.0).endswith(" · 0:47 h")
+
+
+def test_idle_uav_is_marked_idle() -> None:
+    """A UAV with no targets gets 0:00 h and the word idle."""
+    plan = hand_plan(routes=[[0, 1, 2], []])
+    assert route_label(plan, 1, speed=12.0) == "u2 0.0 km · 0:00 h (idle)"
+
+
+def test_hours_minutes_rounds_to_the_minute() -> None:
+    """Seconds become h:mm, rounded to the nearest minute."""
+    assert [hours_minutes(s) for s in (0.0, 29.0, 31.0, 3599.0, 36_000.0)] == [
+        "0:00 h",
+        "0:00 h",
+        "0:01 h",
+        "1:00 h",
+        "10:00 h",
+    ]
+
+
+def test_target_entry_mentions_numbers_only_when_drawn() -> None:
+    """Above LABEL_LIMIT targets no numbers are drawn, so the legend says just 'target'."""
+    small = plot_plan(hand_plan())
+    big = plot_plan(crowded_plan(n_uavs=5, n_targets=200), layers=["routes", "numbers"])
+    assert "target (number: visiting order)" in _legend_texts(small)
+    assert "target" in _legend_texts(big)
+    assert not any("visiting order" in t for t in _legend_texts(big))
+    plt.close(small.figure)
+    plt.close(big.figure)
+
+
+def test_reference_names_the_axes_and_note_sits_under_the_title() -> None:
+    """The axis titles name the given reference and the note is drawn on the axes."""
+    ax = plot_plan(hand_plan(), reference="plan centre", note="graph not stored")
+    assert ax.get_xlabel() == "east of plan centre (km)"
+    assert ax.get_ylabel() == "north of plan centre (km)"
+    assert "graph not stored" in [t.get_text() for t in ax.texts]
+    plt.close(ax.figure)
+
+
+def test_default_axes_count_from_the_origin_without_a_note() -> None:
+    """A planned scenario's axes read 'of origin' and carry no note."""
+    ax = plot_plan(hand_plan(), layers=["threats", "routes"])
+    assert ax.get_xlabel() == "east of origin (km)" and not ax.texts
     plt.close(ax.figure)

@@ -2,7 +2,10 @@
 
 Given a scenario file it loads and plans it (same seed → same picture); given a
 ``missionplan build`` output folder (it has ``summary.json``) it draws what was written
-there, without replanning (see :mod:`missionplan.plotting.from_outdir`).
+there, without replanning (see :mod:`missionplan.plotting.from_outdir`): durations are
+the folder's ``summary.json`` ones, the axes count from the scenario origin when the folder
+records it (else from the plan centre, and say so), and a note under the title says that
+the waypoint graph and REG layers are not in a build folder.
 """
 
 from __future__ import annotations
@@ -65,9 +68,18 @@ def plot(source: Path, out: Path | None, layers: str, dpi: int, quiet: bool) -> 
 
     chosen = _layers(layers)
     if is_outdir(source):
-        the_plan, speeds = plan_from_outdir(source)
+        drawn = plan_from_outdir(source)
+        the_plan = drawn.plan
         target = out or source / "plan.png"
-        path = write_plan_png(the_plan, target, dpi=dpi, layers=chosen, speeds=speeds)
+        path = write_plan_png(
+            the_plan,
+            target,
+            dpi=dpi,
+            layers=chosen,
+            durations=drawn.durations,
+            reference=drawn.reference,
+            note=drawn.note(chosen),
+        )
     elif source.is_dir():
         raise click.BadParameter(
             f"{source} is a folder without summary.json; give a scenario file or a "

@@ -4,10 +4,18 @@ Gap filled: ``missionplan plot OUTDIR`` does not replan. Replanning from the sce
 recorded in ``summary.json`` breaks as soon as that file is moved or edited, and the folder
 already holds what was flown: ``plan.geojson`` has the threats (weight, radius), targets,
 starts and every route's polyline; ``summary.json`` has the method, refinement flag, seed,
-per-UAV length and duration. Coordinates are projected into a :class:`LocalFrame` centred
-on the middle of the features' bounding box (the scenario's own origin is not recorded), so
-the axes read "east/north of the plot centre". What the folder does not hold is not drawn:
-the waypoint graph and REG (``plan.fpg`` is ``None``) and per-leg risks (zero).
+per-UAV length and duration (the legend shows that ``duration_s`` as is).
+
+Axes: the lat/lon features are projected into a :class:`LocalFrame`. When ``summary.json``
+carries ``"origin": {"lat", "lon"[, "alt"]}`` (the scenario's local frame origin) that is
+the frame, so the map's coordinates are the scenario's own and the axes read "east/north
+of origin"; ``"area": {"min": [x, y], "max": [x, y]}`` (local metres) then gives the
+planning area too. Without them (current build folders do not record either) the frame is
+centred on the middle of the features' bounding box, the axes truthfully read "east/north
+of plan centre", and the area is the features' extent padded by 5 %.
+
+What the folder does not hold is not drawn: the waypoint graph and REG (``plan.fpg`` is
+``None``) and per-leg risks (zero); :meth:`OutdirPlan.note` says so under the title.
 """
 
 from __future__ import annotations
@@ -15,6 +23,8 @@ from __future__ import annotations
 import json
 import math
 import os
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +38,10 @@ from missionplan.scenario.geodesy import LocalFrame
 from missionplan.scenario.model import UAV, Area, Scenario, Target, Threat
 from missionplan.scenario.params import PlannerParams
 
-__all__ = ["plan_from_outdir", "is_outdir"]
+__all__ = ["plan_from_outdir", "is_outdir", "OutdirPlan", "ORIGIN_REFERENCE", "CENTRE_REFERENCE"]
+
+ORIGIN_REFERENCE = "origin"
+CENTRE_REFERENCE = "plan centre"
 
 _MATCH_M = 1.0  # a polyline vertex within this of a target is that target's visit
 
@@ -75,10 +88,65 @@ def _route(
     )
 
 
-def plan_from_outdir(path: str | os.PathLike[str]) -> tuple[Plan, dict[str, float]]:
-    """The plan drawn in a build folder, and UAV id → speed (m/s) for legend durations.
+@dataclass(frozen=True)
+class OutdirPlan:
+    """What a build folder lets us draw.
 
-    Speeds are recovered from ``summary.json`` as ``length_m / (duration_s - service)``.
+    Attributes
+    ----------
+    plan:
+        The plan rebuilt from ``plan.geojson`` and ``summary.json`` (``fpg`` is ``None``).
+    durations:
+        UAV id → ``duration_s`` of ``summary.json`` (travel plus loiter), for the legend.
+    reference:
+        What the local coordinates count from: :data:`ORIGIN_REFERENCE` when the folder
+        records the scenario origin, else :data:`CENTRE_REFERENCE`.
+    """
+
+    plan: Plan
+    durations: Mapping[str, float]
+    reference: str
+
+    def note(self, layers: Iterable[str]) -> str | None:
+        """A line for under the title when ``layers`` ask for what the folder lacks.
+
+        The waypoint graph and the REG are planner internals a build folder does not store;
+        asking for them (the default layers do) would otherwise draw nothing without a word.
+        """
+        missing = [n for k, n in (("graph", "waypoint graph"), ("reg", "REG")) if k in layers]
+        if not missing:
+            return None
+        what = " and ".join(missing)
+        verb = "are" if len(missing) > 1 else "is"
+        return f"drawn from a build folder: the {what} {verb} not stored there, so not shown"
+
+
+def _origin(summary: Mapping[str, Any]) -> Origin | None:
+    o = summary.get("origin")
+    if not isinstance(o, Mapping):
+        return None
+    try:
+        return Origin(float(o["lat"]), float(o["lon"]), float(o.get("alt", 0.0)))
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def _area(summary: Mapping[str, Any]) -> Area | None:
+    a = summary.get("area")
+    if not isinstance(a, Mapping):
+        return None
+    try:
+        (x0, y0), (x1, y1) = a["min"], a["max"]
+        return Area(float(x0), float(y0), float(x1), float(y1))
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def plan_from_outdir(path: str | os.PathLike[str]) -> OutdirPlan:
+    """The plan drawn in a build folder, its legend durations and its axes' reference.
+
+    See the module docstring for how the local frame and area are chosen. A malformed
+    optional ``origin`` or ``area`` in ``summary.json`` is ignored (fallback, as if absent).
 
     Raises
     ------
@@ -96,9 +164,15 @@ def plan_from_outdir(path: str | os.PathLike[str]) -> tuple[Plan, dict[str, floa
     ]
     if not coords:
         raise ScenarioError("no features to plot", file=str(folder / "plan.geojson"))
-    allc = np.vstack(coords)
-    lo, hi = allc.min(axis=0), allc.max(axis=0)
-    frame = LocalFrame(Origin(lat=float((lo[1] + hi[1]) / 2), lon=float((lo[0] + hi[0]) / 2)))
+    origin = _origin(summary)
+    if origin is None:
+        allc = np.vstack(coords)
+        lo, hi = allc.min(axis=0), allc.max(axis=0)
+        origin = Origin(lat=float((lo[1] + hi[1]) / 2), lon=float((lo[0] + hi[0]) / 2))
+        reference = CENTRE_REFERENCE
+    else:
+        reference = ORIGIN_REFERENCE
+    frame = LocalFrame(origin)
 
     def local(f: dict[str, Any]) -> np.ndarray:
         c = np.asarray(f["geometry"]["coordinates"], float).reshape(-1, 2)
@@ -129,14 +203,16 @@ def plan_from_outdir(path: str | os.PathLike[str]) -> tuple[Plan, dict[str, floa
         UAV(str(f["properties"]["id"]), tuple(local(f)[0]))  # type: ignore[arg-type]
         for f in by_kind.get("start", [])
     )
-    # The area is every feature's extent (routes included), padded by 5 %: the scenario's
-    # own area is not recorded in the folder.
-    every = np.vstack(
-        [local(f) for f in feats if f["geometry"]["type"] in ("Point", "LineString")]
-    )
-    elo, ehi = every.min(axis=0), every.max(axis=0)
-    pad = max(100.0, 0.05 * float(np.hypot(*(ehi - elo))))
-    area = Area(elo[0] - pad, elo[1] - pad, ehi[0] + pad, ehi[1] + pad)
+    area = _area(summary) if reference == ORIGIN_REFERENCE else None
+    if area is None:
+        # Every feature's extent (routes included), padded by 5 %: the scenario's own area
+        # is not recorded in the folder.
+        every = np.vstack(
+            [local(f) for f in feats if f["geometry"]["type"] in ("Point", "LineString")]
+        )
+        elo, ehi = every.min(axis=0), every.max(axis=0)
+        pad = max(100.0, 0.05 * float(np.hypot(*(ehi - elo))))
+        area = Area(elo[0] - pad, elo[1] - pad, ehi[0] + pad, ehi[1] + pad)
     scenario = Scenario(
         area=area,
         uavs=uavs,
@@ -152,14 +228,11 @@ def plan_from_outdir(path: str | os.PathLike[str]) -> tuple[Plan, dict[str, floa
         line = local(f) if f is not None else np.asarray([u.start])
         tids = [str(t) for t in f["properties"].get("targets", [])] if f is not None else []
         routes.append(_route(u.id, line, tids, txy))
-    service = {t.id: t.service_time for t in targets}
-    speeds: dict[str, float] = {}
-    for u in summary.get("uavs", []):
-        busy = float(u.get("duration_s", 0.0)) - sum(
-            service.get(t, 0.0) for t in u.get("targets", [])
-        )
-        if busy > 0 and float(u.get("length_m", 0.0)) > 0:
-            speeds[str(u["id"])] = float(u["length_m"]) / busy
+    durations = {
+        str(u["id"]): float(u["duration_s"])
+        for u in summary.get("uavs", [])
+        if "id" in u and isinstance(u.get("duration_s"), int | float)
+    }
     th = summary.get("thresholds", {})
     inf = math.inf
     thresholds = Thresholds(
@@ -179,4 +252,4 @@ def plan_from_outdir(path: str | os.PathLike[str]) -> tuple[Plan, dict[str, floa
         thresholds=thresholds,
         fpg=None,
     )  # type: ignore[arg-type]
-    return plan, speeds
+    return OutdirPlan(plan=plan, durations=durations, reference=reference)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib
+import json
 from pathlib import Path
 
 import matplotlib.image as mpimg
@@ -10,6 +12,9 @@ import yaml
 from click.testing import CliRunner
 
 from missionplan.cli.main import cli
+
+# The package re-exports the function write_plan_png, which hides the module of that name.
+wpp = importlib.import_module("missionplan.plotting.write_plan_png")
 
 SCENARIO = {
     "version": 1,
@@ -83,6 +88,63 @@ def test_plot_build_folder_draws_without_replanning(
     assert r.exit_code == 0, r.output
     assert mpimg.imread(folder / "plan.png").ndim == 3
     assert f"{p.max_length / 1000:.2f} km" in r.output
+
+
+def test_build_folder_axes_and_note_tell_the_truth(
+    scenario_path: Path, tmp_path: Path, monkeypatch
+) -> None:
+    """A build folder's map names its true axes reference, notes the absent graph layers
+    and gives every UAV its summary.json duration."""
+    from missionplan.export.bundle import render_bundle
+    from missionplan.export.outdir import write_output_dir
+    from missionplan.missions.mission import build_missions
+    from missionplan.planner import plan
+    from missionplan.plotting.plot_routes import hours_minutes
+    from missionplan.scenario.load import load_scenario
+
+    sf = load_scenario(str(scenario_path))
+    p = plan(sf.scenario, sf.params, sf.seed)
+    folder = write_output_dir(tmp_path / "out", render_bundle(p, sf, build_missions(p, sf)))
+    seen: dict[str, object] = {}
+    real = wpp.plot_plan
+
+    def spy(*a, **k):
+        ax = real(*a, **k)
+        seen["xlabel"] = ax.get_xlabel()
+        seen["texts"] = [t.get_text() for t in ax.texts]
+        seen["legend"] = [t.get_text() for t in ax.get_legend().get_texts()]
+        return ax
+
+    monkeypatch.setattr(wpp, "plot_plan", spy)
+    r = _run("plot", str(folder), "--dpi", "40")
+    assert r.exit_code == 0, r.output
+    summary = json.loads((folder / "summary.json").read_text())
+    reference = "origin" if "origin" in summary else "plan centre"
+    assert seen["xlabel"] == f"east of {reference} (km)"
+    assert any("waypoint graph and REG are not stored" in t for t in seen["texts"])
+    for u in summary["uavs"]:
+        line = next(t for t in seen["legend"] if t.split(" ")[0] == u["id"])
+        assert f"· {hours_minutes(u['duration_s'])}" in line
+
+
+def test_scenario_plot_has_origin_axes_and_no_note(
+    scenario_path: Path, tmp_path: Path, monkeypatch
+) -> None:
+    """Plotting a scenario counts the axes from its origin and adds no build-folder note."""
+    seen: dict[str, object] = {}
+    real = wpp.plot_plan
+
+    def spy(*a, **k):
+        ax = real(*a, **k)
+        seen["xlabel"] = ax.get_xlabel()
+        seen["texts"] = [t.get_text() for t in ax.texts]
+        return ax
+
+    monkeypatch.setattr(wpp, "plot_plan", spy)
+    r = _run("plot", str(scenario_path), "--out", str(tmp_path / "p.png"), "--dpi", "40")
+    assert r.exit_code == 0, r.output
+    assert seen["xlabel"] == "east of origin (km)"
+    assert not any("build folder" in str(t) for t in seen["texts"])
 
 
 def test_unknown_layer_exits_2(scenario_path: Path) -> None:

@@ -87,9 +87,16 @@ def summary_document(
         "scenario": scenario_file.name,
         "method": plan.params.method,
         "refine": bool(plan.params.refine),
+        "polish": bool(plan.params.refine and plan.params.polish),
         "seed": int(plan.seed),
         "firmware": firmwares[0] if len(firmwares) == 1 else "mixed",
         "mission_end": scenario_file.mission.end,
+        "origin": {
+            "lat": float(scenario_file.origin.lat),
+            "lon": float(scenario_file.origin.lon),
+            "alt": float(scenario_file.origin.alt),
+        },
+        "area": _area(plan),
         "uavs": uavs,
         "max_length_m": _m(max(lengths, default=0.0)),
         "mean_length_m": _m(sum(lengths) / len(lengths) if lengths else 0.0),
@@ -100,6 +107,13 @@ def summary_document(
         },
         "refinement": {k: int(v) for k, v in sorted(plan.refinement_stats.items())},
     }
+
+
+def _area(plan: Plan) -> dict[str, list[float]]:
+    """The planning rectangle in local metres (east, north of ``origin``)."""
+    a = plan.scenario.area
+    assert a is not None  # Scenario always fills it
+    return {"min": [_m(a.min_x), _m(a.min_y)], "max": [_m(a.max_x), _m(a.max_y)]}
 
 
 def render_summary(doc: Mapping[str, Any]) -> str:

@@ -73,3 +73,16 @@ def test_render_is_plain_json_with_trailing_newline() -> None:
 def test_duration_formula() -> None:
     """Duration is travel time at constant speed plus the loiter times."""
     assert uav_duration(1200.0, 12.0, [10.0, 5.0]) == pytest.approx(115.0)
+
+
+def test_origin_and_area_are_recorded_for_readers_of_the_folder() -> None:
+    """summary.json carries the frame's origin and the planning area in local metres."""
+    doc, _ = _doc()
+    sf, plan = make_file(), make_plan()
+    assert doc["origin"] == {"lat": sf.origin.lat, "lon": sf.origin.lon, "alt": sf.origin.alt}
+    a = plan.scenario.area
+    assert doc["area"] == {
+        "min": [round(a.min_x, 3), round(a.min_y, 3)],
+        "max": [round(a.max_x, 3), round(a.max_y, 3)],
+    }
+    assert doc["polish"] is bool(plan.params.refine and plan.params.polish)

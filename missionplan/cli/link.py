@@ -346,19 +346,48 @@ def download(
     retries: int,
     signing_key: str | None,
 ) -> None:
-    """Download a vehicle's mission, fence or rally list to a file."""
-    from missionplan.link.files import write_download
-    from missionplan.link.gcs import GcsLink
+    """Download a vehicle's mission, fence or rally list to a file.
+
+    A .plan holds all three lists (as QGroundControl's does): mission, fence and rally are
+    downloaded; --type names the one that must succeed.
+    """
+    from missionplan.link.files import download_format, write_download
+    from missionplan.link.gcs import GcsLink, TransferError
     from missionplan.link.mission_protocol import Timeouts
 
+    want = _TYPES[mtype]
     conn = _conn(conn)
+    fmt = download_format(out_path, want)  # before connecting: a typo costs nothing
+    types = list(_TYPES.values()) if fmt == "plan" else [want]
+    lists: dict[int, Any] = {}
     with GcsLink(
         conn, sysid, signing_key=_key(signing_key), timeouts=Timeouts(retries=retries)
     ) as link:
         fw = link.wait_heartbeat(timeout)
-        items = link.download(_TYPES[mtype])
-    write_download(out_path, items, sysid=sysid, firmware=fw, mission_type=_TYPES[mtype])
-    click.echo(f"{len(items)} {mtype} item(s) from sysid {sysid} ({fw}) → {out_path}", err=True)
+        for name, mt in _TYPES.items():
+            if mt not in types:
+                continue
+            try:
+                lists[mt] = link.download(mt)
+            except TransferError as exc:
+                if mt == want:
+                    raise
+                click.echo(f"Warning: {name} not downloaded ({exc}); written empty", err=True)
+                lists[mt] = ()
+        # ArduPilot's mission seq 0 is its home; others are asked for HOME_POSITION.
+        home = link.request_home() if fw != "ardupilot" else None
+        vehicle_type = link.mav_type if link.mav_type is not None else 2
+    write_download(
+        out_path,
+        lists,
+        sysid=sysid,
+        firmware=fw,
+        mission_type=want,
+        home=home,
+        vehicle_type=vehicle_type,
+    )
+    counts = ", ".join(f"{len(lists[mt])} {n}" for n, mt in _TYPES.items() if mt in lists)
+    click.echo(f"{counts} item(s) from sysid {sysid} ({fw}) → {out_path}", err=True)
 
 
 def register(cli: click.Group) -> None:

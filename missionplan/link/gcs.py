@@ -37,6 +37,9 @@ from missionplan.missions.items import MissionItem
 __all__ = ["GcsLink", "FIRMWARE_BY_AUTOPILOT", "ProgressFn", "TransferError"]
 
 FIRMWARE_BY_AUTOPILOT: dict[int, str] = {3: "ardupilot", 12: "px4"}
+_CMD_REQUEST_MESSAGE = 512
+_MSG_HOME_POSITION = 242
+_ACK_WAIT = frozenset({0, 5})  # ACCEPTED (HOME_POSITION follows), IN_PROGRESS
 ProgressFn = Callable[[str, int, int], None]
 
 
@@ -86,6 +89,7 @@ class GcsLink:
         self.vehicle: Peer | None = None
         self.firmware: str | None = None
         self.autopilot: int | None = None
+        self.mav_type: int | None = None
         self._next_beat = 0.0
 
     # ------------------------------------------------------------------ I/O
@@ -176,6 +180,7 @@ class GcsLink:
                     and int(m.autopilot) != mavlink2.MAV_AUTOPILOT_INVALID
                 ):
                     self.vehicle = Peer(d.peer.sysid, d.peer.compid, 2)
+                    self.mav_type = int(m.type)
                     self.autopilot = int(m.autopilot)
                     self.firmware = FIRMWARE_BY_AUTOPILOT.get(self.autopilot, "generic")
                     return self.firmware
@@ -231,6 +236,37 @@ class GcsLink:
         if isinstance(ev, DownloadFailed):
             raise TransferError(ev.reason + self._timeout_hint(ev.result), ev.result)
         return ev.items
+
+    def request_home(self, timeout: float = 1.5, tries: int = 3) -> tuple[int, int, float] | None:
+        """Ask for HOME_POSITION (MAV_CMD_REQUEST_MESSAGE 512, param1 = 242).
+
+        Returns ``(lat degE7, lon degE7, alt m AMSL)``, or ``None`` when the vehicle
+        refuses the command or stays silent for ``timeout`` s (sent ``tries`` times, the
+        confirmation field counting up as the command protocol asks).
+        """
+        v = self._need_vehicle()
+        per_try = timeout / max(tries, 1)
+        for attempt in range(max(tries, 1)):
+            cmd = mavlink2.MAVLink_command_long_message(
+                v.sysid, v.compid, _CMD_REQUEST_MESSAGE, attempt, _MSG_HOME_POSITION,
+                0, 0, 0, 0, 0, 0,
+            )  # fmt: skip
+            self._send(cmd, None)
+            end = time.monotonic() + per_try
+            while (now := time.monotonic()) < end:
+                self._heartbeat(now)
+                for d in self._pump(min(end - now, 0.1)):
+                    m = d.raw
+                    t = m.get_type()
+                    if t == "HOME_POSITION":
+                        return (int(m.latitude), int(m.longitude), int(m.altitude) / 1000.0)
+                    if (
+                        t == "COMMAND_ACK"
+                        and int(m.command) == _CMD_REQUEST_MESSAGE
+                        and int(m.result) not in _ACK_WAIT
+                    ):
+                        return None
+        return None
 
     def _timeout_hint(self, result: int | None) -> str:
         """A signing hint for timeouts (no MAV_MISSION_RESULT): the vehicle went silent."""

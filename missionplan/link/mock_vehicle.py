@@ -4,8 +4,8 @@ Vehicle ``i`` (1-based) has sysid ``i``, compid 1 and listens on ``host:base_por
 (``base_port=0``: free ports). It answers whoever sends to it (like ``udpin``), so a GCS on
 ``udpout:127.0.0.1:PORT`` works; it sends HEARTBEAT at 1 Hz (MAV_AUTOPILOT_ARDUPILOTMEGA 3
 or PX4 12) and MISSION_CURRENT at 1 Hz to every peer it has heard, answers
-MAV_CMD_REQUEST_MESSAGE(AUTOPILOT_VERSION) and MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES with
-capabilities MISSION_INT | MISSION_FENCE | MISSION_RALLY | MAVLINK2 plus COMMAND_ACK (fact
+MAV_CMD_REQUEST_MESSAGE(HOME_POSITION) with its home, and MAV_CMD_REQUEST_MESSAGE
+(AUTOPILOT_VERSION) and MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES with capabilities MISSION_INT | MISSION_FENCE | MISSION_RALLY | MAVLINK2 plus COMMAND_ACK (fact
 sheet gotcha 13), and maps MAV_CMD_DO_SET_MISSION_CURRENT / MISSION_SET_CURRENT to the
 server. Faults (:mod:`missionplan.link.faults`) are seeded and applied per direction.
 
@@ -64,6 +64,7 @@ _TYPE_NAMES = {MISSION: "mission", FENCE: "fence", RALLY: "rally"}
 _DEFAULT_HOME = (473977420, 85455940, 488.0)
 _CMD_REQUEST_MESSAGE = 512
 _CMD_REQUEST_CAPABILITIES = 520
+_MSG_HOME_POSITION = 242
 _CMD_SET_MISSION_CURRENT = 224
 
 
@@ -206,7 +207,13 @@ class MockVehicle:
     def _on_command(self, m: Any, peer: Peer, addr: Address, now: float) -> None:
         cmd = int(m.command)
         result = mavlink2.MAV_RESULT_ACCEPTED
-        if (
+        if cmd == _CMD_REQUEST_MESSAGE and int(m.param1) == _MSG_HOME_POSITION:
+            lat, lon, alt = self.server.home
+            hp = mavlink2.MAVLink_home_position_message(
+                lat, lon, int(round(alt * 1000)), 0.0, 0.0, 0.0, [1.0, 0.0, 0.0, 0.0], 0, 0, 0
+            )
+            self._send_raw(hp, peer, addr, now)
+        elif (
             cmd == _CMD_REQUEST_MESSAGE and int(m.param1) == 148
         ) or cmd == _CMD_REQUEST_CAPABILITIES:
             av = mavlink2.MAVLink_autopilot_version_message(

@@ -204,3 +204,32 @@ def test_mock_reports_rejected_unsigned_packets_at_exit():
     last = r.output.strip().splitlines()[-1]
     assert "rejected as unsigned or wrongly signed (sysid 1:" in last and "--signing-key" in last
     assert int(last.split("; ")[-1].split()[0]) > 0
+
+
+def test_px4_plan_download_has_home_fence_and_mission(mock_fleet, tmp_path):
+    """A .plan from a PX4 vehicle has its HOME_POSITION as home and the fence it holds."""
+    home = (363500000, -1218500000, 12.5)
+    fleet = mock_fleet(1, firmware="px4", homes=[home])
+    out = outdir(tmp_path, ("px4",))
+    assert run("upload", str(out), "--link", f"u0={fleet.links[0]}", "-q").exit_code == 0
+    p = tmp_path / "m.plan"
+    r = run("download", "--link", fleet.links[0], "--sysid", "1", "--out", str(p))
+    assert r.exit_code == 0, r.output
+    assert "6 mission, 4 fence, 0 rally item(s)" in r.output  # takeoff, 4 wp, RTL
+    plan = json.loads(p.read_text())
+    assert plan["mission"]["plannedHomePosition"] == [36.35, -121.85, 12.5]
+    assert len(plan["mission"]["items"]) == len(fleet.vehicle(1).mission)
+    (poly,) = plan["geoFence"]["polygons"]
+    assert len(poly["polygon"]) == 4 and poly["inclusion"] is True
+    w = tmp_path / "m.waypoints"
+    assert (
+        run("download", "--link", fleet.links[0], "--sysid", "1", "--out", str(w)).exit_code == 0
+    )
+    line0 = w.read_text().split("\n")[1].split("\t")
+    assert line0[8:11] == ["36.35000000", "-121.85000000", "12.500000"]
+
+
+def test_download_refuses_a_bad_extension_before_connecting(tmp_path):
+    """An unknown extension is refused at once (exit 2), without waiting for a heartbeat."""
+    r = run("download", "--link", "udpout:127.0.0.1:9", "--sysid", "1", "--out", "x.kml")
+    assert r.exit_code == 2 and "unknown output extension" in r.output

@@ -219,3 +219,25 @@ def test_codec_counts_signed_messages_it_cannot_check():
     rx = Codec(255, 190)
     assert len(rx.decode(signed)) == 1 and len(rx.decode(plain)) == 1
     assert rx.stats.signed == 1 and rx.stats.messages == 2
+
+
+@pytest.mark.parametrize("firmware", ["ardupilot", "px4"])
+def test_request_home_returns_the_mock_home(mock_fleet, firmware):
+    """MAV_CMD_REQUEST_MESSAGE(242) is answered with HOME_POSITION carrying the mock's home."""
+    home = (363500000, -1218500000, 12.5)
+    fleet = mock_fleet(1, firmware=firmware, homes=[home])
+    with GcsLink(fleet.links[0], 1, timeouts=FAST) as link:
+        link.wait_heartbeat(5)
+        assert link.request_home() == home
+
+
+def test_request_home_is_none_when_the_vehicle_stays_silent():
+    """A vehicle that never answers the request gives None after the timeout, no error."""
+    port = _udpin_gcs_port()
+    with GcsLink(f"udpin:127.0.0.1:{port}", 1) as link:
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        hb = Codec(1, 1).encode(mavlink2.MAVLink_heartbeat_message(2, 12, 0, 0, 4, 3))
+        s.sendto(hb, ("127.0.0.1", port))
+        assert link.wait_heartbeat(3) == "px4"
+        assert link.request_home(timeout=0.3) is None
+        s.close()

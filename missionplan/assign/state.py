@@ -27,17 +27,30 @@ def check_reachable(fpg: FeasiblePathsGraph) -> None:
     ``leg_cost`` is a shortest-path closure, so a UAV that can reach a target from its
     start can reach it from any target it has visited: checking the starts once up front
     guarantees every assignment step below finds some UAV for every remaining target.
+
+    The FPG knows no ids, so the entry is ``targets[j]`` (scenario order = file order);
+    :func:`missionplan.graph.build.build_fpg` already refuses such scenarios with the
+    cause, so this guards hand-built FPGs.
     """
     if fpg.n_targets == 0:
         return
     if fpg.n_uavs == 0:
-        raise PlanningError(f"no UAV to visit the {fpg.n_targets} target(s)")
+        raise PlanningError(
+            f"no UAV to visit the {fpg.n_targets} target(s)",
+            entry="uavs",
+            fix="list at least one UAV under uavs:",
+        )
     reach = np.isfinite(fpg.leg_cost[: fpg.n_uavs, fpg.n_uavs :]).any(axis=0)
     if not reach.all():
-        bad = ", ".join(str(int(j)) for j in np.flatnonzero(~reach))
+        bad = np.flatnonzero(~reach)
+        more = ""
+        if len(bad) > 1:
+            listed = ", ".join(f"targets[{int(j)}]" for j in bad[1:6])
+            more = f" ({len(bad) - 1} more: {listed}{', ...' if len(bad) > 6 else ''})"
         raise PlanningError(
-            f"no UAV can reach target(s) {bad} (0-based indices into the scenario's "
-            "targets) on the feasible paths graph"
+            f"cannot be reached from any UAV start on the feasible paths graph{more}",
+            entry=f"targets[{int(bad[0])}]",
+            fix="build the graph with build_fpg, which says why and what to change",
         )
 
 

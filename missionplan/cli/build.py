@@ -15,9 +15,13 @@ Decisions:
   suppresses the table; stage timings are never written to a file (determinism).
 - The per-UAV table goes to stdout unless ``--quiet`` or ``--json``; stage progress goes to
   stderr on a terminal only.
-- Warnings from loading and planning (e.g. RTL ignoring threats, a relaxed threshold) are
-  printed as one ``Warning: ...`` line each on stderr, even with ``--quiet``: they are
-  about flight safety or plan quality, not progress.
+- Warnings from loading and planning (e.g. RTL ignoring threats, a relaxed threshold, an
+  idle UAV) are printed as one ``Warning: <file>: ...`` line each on stderr, even with
+  ``--quiet``: they are about flight safety or plan quality, not progress.
+- Errors from planning and rendering (:class:`~missionplan.errors.MissionplanError`
+  raised after the file loaded) are re-raised with the scenario file named
+  (``valley.yaml: targets[1] (id t2): ...; fix``); errors about ``--out`` are not, they
+  name the folder.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ from typing import TYPE_CHECKING, Any
 import click
 
 from missionplan.cli.progress import StageProgress, progress_enabled
+from missionplan.errors import MissionplanError
 from missionplan.scenario.params import METHODS
 
 if TYPE_CHECKING:
@@ -86,27 +91,42 @@ def run_build(
     if changes:
         sf = dataclasses.replace(sf, params=dataclasses.replace(sf.params, **changes))
     run_seed = sf.seed if seed is None else seed
-    result = _plan(sf, run_seed, progress)
-    timings = {k: float(v) for k, v in result.timings.items()}
+    try:
+        result = _plan(sf, run_seed, progress)
+        timings = {k: float(v) for k, v in result.timings.items()}
 
-    progress.on_stage_start("export")
-    t0 = time.perf_counter()
-    missions = build_missions(result, sf, firmware)  # type: ignore[arg-type]
-    check_item_limit(missions, max_items)
-    files: dict[str, str | bytes] = dict(render_bundle(result, sf, missions))
-    if plot:
-        from missionplan.plotting import render_plan_png
+        progress.on_stage_start("export")
+        t0 = time.perf_counter()
+        missions = build_missions(result, sf, firmware)  # type: ignore[arg-type]
+        check_item_limit(missions, max_items)
+        files: dict[str, str | bytes] = dict(render_bundle(result, sf, missions))
+        if plot:
+            from missionplan.plotting import render_plan_png
 
-        files["plan.png"] = render_plan_png(result, sf)
+            files["plan.png"] = render_plan_png(result, sf)
+    except MissionplanError as exc:
+        # The core names the entry and the fix but not the file: add it (decision: only
+        # for planning and rendering; --out errors are about the folder, not the file).
+        if exc.file is None:
+            raise exc.with_file(scenario_path) from exc.__cause__
+        raise
     write_output_dir(out, files, force=force)
     timings["export"] = time.perf_counter() - t0
     progress.on_stage_end("export", timings["export"])
     return summary_document(result, sf, missions), timings
 
 
-def _unique(caught: list[warnings.WarningMessage]) -> list[str]:
-    """Warning texts, each once, in the order first raised."""
-    return list(dict.fromkeys(str(w.message) for w in caught))
+def _unique(caught: list[warnings.WarningMessage], scenario_path: str) -> list[str]:
+    """Warning texts, each once, in the order first raised, each naming the scenario file.
+
+    Loader warnings already start with the file (and line); warnings from planning (an
+    idle UAV, a relaxed threshold) name only the entry, so the file is put in front, the
+    same way :func:`run_build` adds it to errors.
+    """
+    texts = (str(w.message) for w in caught)
+    return list(
+        dict.fromkeys(t if t.startswith(scenario_path) else f"{scenario_path}: {t}" for t in texts)
+    )
 
 
 def _table(doc: dict[str, Any]) -> str:
@@ -195,7 +215,7 @@ def build(
                 progress=progress,
             )
         finally:
-            for w in _unique(caught):
+            for w in _unique(caught, scenario):
                 click.echo(f"Warning: {w}", err=True)
     if as_json:
         shown = {**doc, "timings": {k: round(v, 6) for k, v in timings.items()}}

@@ -7,7 +7,8 @@ plan gives the same bytes.
 
 UAV ids become file names, so an id must be a plain name (letters, digits, ``.``, ``_``,
 ``-``, not starting with ``.``) and ids must differ ignoring case (case-insensitive file
-systems); otherwise :class:`~missionplan.errors.ExportError` names the UAV.
+systems); otherwise :class:`~missionplan.errors.ExportError` names the UAV's entry
+(``uavs[i] (id X)``) and the fix; the CLI adds the scenario file.
 """
 
 from __future__ import annotations
@@ -36,28 +37,46 @@ GEOJSON = "plan.geojson"
 _SAFE = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9._-]*")
 
 
+def _uav_entry(i: int, m: Mission) -> str:
+    """``uavs[i] (id X)``: missions come in scenario UAV order (file order)."""
+    return f"uavs[{i}] (id {m.uav_id})"
+
+
 def check_file_names(missions: Sequence[Mission]) -> None:
     """Raise :class:`ExportError` for a UAV id that cannot be a file name."""
-    seen: dict[str, str] = {}
-    for m in missions:
+    seen: dict[str, tuple[int, str]] = {}
+    for i, m in enumerate(missions):
         if not _SAFE.fullmatch(m.uav_id):
             raise ExportError(
-                f"UAV {m.uav_id!r}: id cannot be used as a file name; "
-                "use letters, digits, '.', '_' and '-'"
+                f"id {m.uav_id!r} cannot be used as a file name",
+                entry=_uav_entry(i, m),
+                fix="rename the UAV using letters, digits, '.', '_' and '-' "
+                "(not starting with '.')",
             )
-        other = seen.setdefault(m.uav_id.lower(), m.uav_id)
+        j, other = seen.setdefault(m.uav_id.lower(), (i, m.uav_id))
         if other != m.uav_id:
-            raise ExportError(f"UAV ids {other!r} and {m.uav_id!r} differ only in case")
+            raise ExportError(
+                f"id {m.uav_id!r} differs only in case from uavs[{j}] (id {other}); "
+                "their files would collide on case-insensitive file systems",
+                entry=_uav_entry(i, m),
+                fix="give the UAVs ids that differ in more than case",
+            )
 
 
 def check_item_limit(missions: Sequence[Mission], max_items: int) -> None:
-    """Raise :class:`ExportError` naming the first UAV whose mission has > ``max_items``."""
-    for m in missions:
+    """Raise :class:`ExportError` naming the first UAV whose mission has > ``max_items``.
+
+    Items are counted as uploaded (with ArduPilot's home item); the fix names both ways
+    out: a larger ``--max-items`` for an autopilot that holds more, or more UAVs.
+    """
+    for i, m in enumerate(missions):
         n = len(mission_items(m))
         if n > max_items:
             raise ExportError(
-                f"UAV {m.uav_id}: mission has {n} items, more than the limit of {max_items}; "
-                "raise --max-items if the autopilot holds more, or add UAVs"
+                f"mission has {n} items (as uploaded), more than --max-items {max_items}",
+                entry=_uav_entry(i, m),
+                fix="raise --max-items if the autopilot holds more, or add UAVs to share "
+                "its targets",
             )
 
 

@@ -11,8 +11,9 @@ The threshold iteration and its acceptance rule are in
 most runs): the thresholds in force and the number of relaxations are in
 ``FeasiblePathsGraph.thresholds`` for anyone to report.
 
-UAVs that reach no target are allowed (they get no targets). A UAV start or a target
-inside a keep-out circle is a PlanningError naming both. Without threats there is no graph:
+UAVs that reach no target on the FPG are allowed (they get no targets), each with a
+:class:`~missionplan.errors.UAVIdleWarning` naming it, the cause and the fix. A UAV start or
+a target inside a keep-out circle is a PlanningError naming both. Without threats there is no graph:
 the FPG joins every UAV-target and target-target pair by its straight segment
 (:mod:`missionplan.graph.straight`).
 """
@@ -26,7 +27,14 @@ import networkx as nx
 import numpy as np
 
 from missionplan.graph.awg import AugmentedGraph, build_awg
-from missionplan.graph.diagnose import check_anchors_clear, finish_checks, why_unreachable
+from missionplan.graph.diagnose import (
+    check_anchors_clear,
+    finish_checks,
+    straight_idle_reason,
+    warn_idle_uavs,
+    why_idle,
+    why_unreachable,
+)
 from missionplan.graph.fpg import FeasiblePathsGraph, WaypointGraph
 from missionplan.graph.iteration import ThresholdRound, iterate_thresholds
 from missionplan.graph.paths import (
@@ -98,7 +106,13 @@ def _fpg_with_threats(
         rnd.reachable,
         rnd.degree,
         phi_eff,
-        lambda j: why_unreachable(scenario, awg, rnd, j, fixed),
+        lambda j: why_unreachable(scenario, awg, rnd, j, fixed, params.max_relaxations),
+    )
+    warn_idle_uavs(
+        scenario,
+        rnd.adj,
+        lambda i: why_idle(scenario, awg, rnd, i, fixed, params.max_relaxations),
+        stacklevel=3,  # _fpg_with_threats ← build_fpg ← caller
     )
     cost, risk, paths = _assemble_reg_fpg(awg, rnd, params.k)
     wg = WaypointGraph(
@@ -156,7 +170,15 @@ def build_fpg(
     ------
     missionplan.errors.PlanningError
         A UAV start or target inside a keep-out circle, or a target no UAV can reach
-        within the thresholds after the threshold iteration.
+        within the thresholds after the threshold iteration; ``entry`` names it
+        (``targets[i] (id X)``) and ``fix`` says what to change.
+
+    Warns
+    -----
+    UAVIdleWarning
+        A UAV can reach no target on the FPG (its mission will be empty).
+    ThresholdRelaxedWarning
+        A target has fewer than φ_eff FPG edges even after relaxing.
     """
     cb = callbacks or _Silent()
     check_anchors_clear(scenario)
@@ -171,6 +193,12 @@ def build_fpg(
     t0 = time.perf_counter()
     if awg is None:
         fpg = straight_fpg(scenario, params, timings)
+        n = fpg.n_uavs + fpg.n_targets
+        warn_idle_uavs(
+            scenario,
+            np.isfinite(fpg.edge_cost) & ~np.eye(n, dtype=bool),
+            lambda i: straight_idle_reason(scenario, fpg.thresholds, fixed_names(params), i),
+        )
     else:
         fpg = _fpg_with_threats(scenario, params, awg, timings)
     timings["paths"] = time.perf_counter() - t0

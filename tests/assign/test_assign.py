@@ -58,10 +58,10 @@ def test_zero_targets(method: str) -> None:
 
 @pytest.mark.parametrize("method", sorted(ASSIGNERS))
 def test_unreachable_target_raises_naming_it(method: str, fpg_from_cost) -> None:
-    """A target in no UAV's FPG component raises PlanningError naming its index."""
+    """A target in no UAV's FPG component raises PlanningError naming its entry."""
     inf = np.inf
     cost = np.array([[0, 1, inf], [1, 0, inf], [inf, inf, 0]], dtype=float)
-    with pytest.raises(PlanningError, match=r"target\(s\) 1 "):
+    with pytest.raises(PlanningError, match=r"^targets\[1\]: cannot be reached"):
         assign(fpg_from_cost(1, cost), PlannerParams(method=method))
 
 

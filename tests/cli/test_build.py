@@ -31,7 +31,9 @@ def calls(monkeypatch: pytest.MonkeyPatch) -> list[dict[str, Any]]:
     def plan(sf, seed, callbacks):  # type: ignore[no-untyped-def]
         seen.append({"params": sf.params, "seed": seed})
         if path_flag["unplannable"]:
-            raise PlanningError("target t3 cannot be reached by any UAV")
+            raise PlanningError(
+                "cannot be reached from any UAV", entry="targets[2] (id t3)", fix="move it"
+            )
         callbacks.on_stage_start("graph")
         callbacks.on_stage_end("graph", 0.01)
         return make_plan()
@@ -120,7 +122,12 @@ def test_max_items_is_an_error_naming_the_uav(calls: list, tmp_path: Path) -> No
     out = tmp_path / "out"
     r = _run("build", "s.yaml", "--out", str(out), "--max-items", "5")
     assert r.exit_code == 2
-    assert "UAV u1: mission has 8 items" in r.stderr and "Traceback" not in r.output
+    assert r.stderr == (
+        "Error: s.yaml: uavs[0] (id u1): mission has 8 items (as uploaded), more than "
+        "--max-items 5; raise --max-items if the autopilot holds more, or add UAVs to share "
+        "its targets\n"
+    )
+    assert "Traceback" not in r.output
     assert not out.exists()
 
 
@@ -131,7 +138,10 @@ def test_exit_codes_for_bad_input_and_unplannable(calls: list, tmp_path: Path) -
     assert len(r.stderr.strip().splitlines()) == 1
     calls[0]["unplannable"] = True
     r = _run("build", "s.yaml", "--out", str(tmp_path / "o"))
-    assert r.exit_code == 1 and "cannot be reached" in r.stderr
+    assert r.exit_code == 1
+    assert (
+        r.stderr == "Error: s.yaml: targets[2] (id t3): cannot be reached from any UAV; move it\n"
+    )
     assert not (tmp_path / "o").exists()
 
 
@@ -220,4 +230,57 @@ def test_warnings_are_one_line_each_even_when_quiet(
     monkeypatch.setattr(build_mod, "_load", load)
     r = _run("build", "s.yaml", "--out", str(tmp_path / "o"), "-q")
     assert r.exit_code == 0
-    assert r.stderr == "Warning: RTL flies straight home through threats\n"
+    assert r.stderr == "Warning: s.yaml: RTL flies straight home through threats\n"
+
+
+def _ring(cx: float, cy: float, tag: str) -> str:
+    """16 overlapping keep-out circles (radius 250 m) on a 600 m ring: a wall."""
+    import math
+
+    return "".join(
+        f"  - {{id: {tag}{i}, position: [{cx + 600 * math.cos(i * math.pi / 8):.1f}, "
+        f"{cy + 600 * math.sin(i * math.pi / 8):.1f}], radius: 250}}\n"
+        for i in range(16)
+    )
+
+
+_WALLED = """version: 1
+origin: {{lat: 47.3977, lon: 8.5456, alt: 488}}
+area: {{min: [0, 0], max: [10000, 10000]}}
+uavs:
+  - {{id: alpha, start: [1000, 1000]}}
+  - {{id: bravo, start: [{ux}, {uy}]}}
+targets:
+  - {{id: t1, position: [2000, 1500]}}
+  - {{id: t2, position: [{tx}, {ty}]}}
+threats:
+{ring}"""
+
+
+def test_walled_in_target_error_names_file_entry_and_fix(tmp_path: Path) -> None:
+    """A real target walled in by keep-outs: one Error line naming file, entry, threats, fix."""
+    src = tmp_path / "valley.yaml"
+    src.write_text(_WALLED.format(ux=9000, uy=1000, tx=6000, ty=6000, ring=_ring(6000, 6000, "w")))
+    r = _run("build", str(src), "--out", str(tmp_path / "o"), "-q")
+    assert r.exit_code == 1, r.output
+    (line,) = r.stderr.strip().splitlines()
+    assert line.startswith(
+        f"Error: {src}: targets[1] (id t2): cannot be reached from any UAV: cut off by the "
+        "keep-out circles of threats w"
+    )
+    assert line.endswith("; reduce those radii, or move the target")
+    assert not (tmp_path / "o").exists()
+
+
+def test_walled_in_uav_warns_with_the_file_and_still_builds(tmp_path: Path) -> None:
+    """A real UAV walled in by keep-outs builds with one Warning line naming it and why."""
+    src = tmp_path / "valley.yaml"
+    src.write_text(_WALLED.format(ux=6000, uy=6000, tx=3000, ty=2000, ring=_ring(6000, 6000, "w")))
+    r = _run("build", str(src), "--out", str(tmp_path / "o"), "-q")
+    assert r.exit_code == 0, r.output
+    idle = [ln for ln in r.stderr.splitlines() if "reaches no target" in ln]
+    assert len(idle) == 1
+    assert idle[0].startswith(f"Warning: {src}: uavs[1] (id bravo): reaches no target, so its ")
+    assert "keep-out circles of threats w" in idle[0] and "move its start" in idle[0]
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert [len(u["targets"]) for u in summary["uavs"]] == [2, 0]

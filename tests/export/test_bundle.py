@@ -29,8 +29,13 @@ def test_item_limit_names_the_uav_and_count() -> None:
     ms = build_missions(make_plan(), make_file())
     n = len(ms[0].steps) + 1
     check_item_limit(ms, n)
-    with pytest.raises(ExportError, match=rf"UAV u1: mission has {n} items"):
+    with pytest.raises(ExportError) as info:
         check_item_limit(ms, n - 1)
+    assert info.value.entry == "uavs[0] (id u1)"
+    assert str(info.value) == (
+        f"uavs[0] (id u1): mission has {n} items (as uploaded), more than --max-items {n - 1}; "
+        "raise --max-items if the autopilot holds more, or add UAVs to share its targets"
+    )
 
 
 @pytest.mark.parametrize("bad", ["../evil", "a b", ".hidden"])
@@ -39,7 +44,9 @@ def test_unsafe_uav_ids_are_refused(bad: str) -> None:
     sc = make_scenario()
     sc = dataclasses.replace(sc, uavs=(UAV(bad, (0.0, 0.0)), *sc.uavs[1:]))
     plan, sf = make_plan(sc), make_file(sc)
-    with pytest.raises(ExportError, match="file name"):
+    with pytest.raises(
+        ExportError, match=r"^uavs\[0\] \(id .*\): id .* cannot be used as a file name"
+    ):
         render_bundle(plan, sf, build_missions(plan, sf))
 
 
@@ -48,5 +55,7 @@ def test_ids_differing_only_in_case_are_refused() -> None:
     sc = make_scenario()
     sc = dataclasses.replace(sc, uavs=(*sc.uavs[:2], UAV("U1", (-1000.0, 500.0))))
     plan, sf = make_plan(sc), make_file(sc)
-    with pytest.raises(ExportError, match="case"):
+    with pytest.raises(
+        ExportError, match=r"^uavs\[2\] \(id U1\): .*differs only in case from uavs\[0\]"
+    ):
         render_bundle(plan, sf, build_missions(plan, sf))

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from missionplan.errors import UAVIdleWarning
 from missionplan.graph.build import build_fpg
 from missionplan.scenario.model import UAV, Area, Scenario, Threat
 from missionplan.scenario.params import PlannerParams
@@ -126,13 +127,14 @@ def test_degenerate_threat_sets_plan(threats) -> None:
 
 
 def test_uav_walled_in_is_allowed(paper) -> None:
-    """A UAV sealed off by keep-outs simply gets no FPG edges."""
+    """A UAV sealed off by keep-outs gets no FPG edges, and a warning naming it."""
     sc = Scenario(
         uavs=(*small_scenario(()).uavs, UAV("u3", (600.0, 300.0))),
         targets=small_scenario(()).targets,
         threats=(*ring((600.0, 300.0), 100.0, 16, 30.0, "w"), Threat("x", (200.0, 200.0))),
         area=Area(-100.0, -100.0, 1100.0, 1100.0),
     )
-    f = build_fpg(sc, PlannerParams())
+    with pytest.warns(UAVIdleWarning, match=r"uavs\[2\] \(id u3\): reaches no target"):
+        f = build_fpg(sc, PlannerParams())
     assert not np.isfinite(f.edge_cost[2]).any()
     assert np.isfinite(f.leg_cost[:2, 3:]).any(axis=0).all()

@@ -184,8 +184,8 @@ def threats_outside_message(
         doc,
         locs[i],
         f"threat {threat_ids[i]} lies {out[i]:.0f} m outside the area ({_area_text(area)})" + more,
-        "it is kept and still counts in the risk of every path inside the area; "
-        "remove it or enlarge area: if that is not meant",
+        "it is kept and still counts in the risk of every path inside the area "
+        "(remove it or enlarge area: if that is not meant)",
     ).one_line()
 
 

@@ -82,7 +82,8 @@ def run_build(
 
     progress = progress or StageProgress(False)
     sf = _load(scenario_path)
-    check_output_dir(out, force)  # fail before planning, not after
+    protect = [Path(scenario_path)]  # never delete the scenario file itself
+    check_output_dir(out, force, protect=protect)  # fail before planning, not after
     changes: dict[str, Any] = {}
     if method is not None:
         changes["method"] = method
@@ -110,7 +111,7 @@ def run_build(
         if exc.file is None:
             raise exc.with_file(scenario_path) from exc.__cause__
         raise
-    write_output_dir(out, files, force=force)
+    write_output_dir(out, files, force=force, protect=protect)
     timings["export"] = time.perf_counter() - t0
     progress.on_stage_end("export", timings["export"])
     return summary_document(result, sf, missions), timings

@@ -284,3 +284,14 @@ def test_walled_in_uav_warns_with_the_file_and_still_builds(tmp_path: Path) -> N
     assert "keep-out circles of threats w" in idle[0] and "move its start" in idle[0]
     summary = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert [len(u["targets"]) for u in summary["uavs"]] == [2, 0]
+
+
+def test_folder_holding_the_scenario_is_never_replaced(tmp_path: Path) -> None:
+    """--out naming the scenario's own folder is refused even with --force; the file survives."""
+    scen = tmp_path / "proj" / "s.yaml"
+    scen.parent.mkdir()
+    scen.write_text((Path(__file__).parents[2] / "examples" / "coast.yaml").read_text())
+    r = _run("build", str(scen), "--out", str(scen.parent), "--force")
+    assert r.exit_code == 2
+    assert scen.exists()
+    assert "Traceback" not in r.output and len(r.stderr.strip().splitlines()) == 1

@@ -6,7 +6,10 @@ reasonably dense FPG with at least ϕ edges to each target is obtained." Our rul
 
 * **Acceptance.** Every target has at least φ_eff = min(φ, N_U + N_T − 1) FPG edges (a
   target cannot have more neighbours than that) and lies in an FPG component holding a UAV
-  start. UAVs that reach no target are allowed.
+  start; and every UAV whose REG component holds a target has at least one FPG edge (a UAV
+  with none could never take a target, and min-max plans want every UAV usable). A UAV
+  walled in by keep-out circles (no target in its REG component) is allowed; the graph stage
+  warns about it (:class:`missionplan.errors.UAVIdleWarning`).
 * **What relaxes.** A failing target whose REG component holds no UAV or fewer than φ_eff
   other anchors is *REG-limited*: only θ_r can help, and it climbs its ladder. Any other
   failing target is *distance-limited*: θ_d, θ_t and θ_p grow (× 1.5, capped where growing
@@ -72,6 +75,7 @@ class ThresholdRound:
     degree: np.ndarray  # (N_T,)
     reg_limited: np.ndarray  # (N_T,) failing because of the REG itself
     failing: np.ndarray  # (N_T,)
+    uav_failing: np.ndarray  # (N_U,) can reach a target in the REG but has no FPG edge
     open_pairs: np.ndarray  # (N_T,) has a candidate pair that is not (yet) an FPG edge
     path_cap: float  # θ_p beyond which relaxing it changes nothing (inf: unknown, relax)
 
@@ -116,6 +120,7 @@ def evaluate_round(
     failing = (degree < phi_eff) | ~reachable
     reg_limited = failing & (~reg_uav | (reg_count < phi_eff))
     longer = (cand & same & ~adj).any()
+    uav_failing = same[:n_u, n_u:].any(axis=1) & ~adj[:n_u, n_u:].any(axis=1)
     return ThresholdRound(
         thresholds=th,
         kept=kept,
@@ -126,6 +131,7 @@ def evaluate_round(
         degree=degree,
         reg_limited=reg_limited,
         failing=failing,
+        uav_failing=uav_failing,
         open_pairs=(cand & ~adj)[n_u:].any(axis=1),
         path_cap=np.inf if longer else th.theta_p,
     )
@@ -142,7 +148,7 @@ def relax_round(
     new: dict[str, float] = {}
     want_risk = bool(rnd.reg_limited.any())
     dist_fail = rnd.failing & ~rnd.reg_limited
-    if dist_fail.any():
+    if dist_fail.any() or rnd.uav_failing.any():
         for name, cap in (
             ("theta_d", caps["theta_d"]),
             ("theta_t", caps["theta_t"]),
@@ -155,7 +161,7 @@ def relax_round(
         # Candidate pairs that are no FPG edge yet need shorter (or any) REG paths: a
         # larger θ_r can give them when θ_p cannot grow. Without such pairs only θ_d / θ_t
         # help, and raising θ_r would add risk for nothing.
-        if "theta_p" not in new and (dist_fail & rnd.open_pairs).any():
+        if "theta_p" not in new and ((dist_fail & rnd.open_pairs).any() or rnd.uav_failing.any()):
             want_risk = True
     if want_risk and "theta_r" not in fixed:
         v = relax_risk(th.theta_r, ladder)
@@ -197,7 +203,9 @@ def iterate_thresholds(
         "theta_t": float(anchor_d[n_u:, n_u:].max(initial=0.0)),
     }
     rnd = evaluate_round(awg, th, n_u, anchor_d, phi_eff)
-    while rnd.failing.any() and rnd.thresholds.relaxations < params.max_relaxations:
+    while (
+        rnd.failing.any() or rnd.uav_failing.any()
+    ) and rnd.thresholds.relaxations < params.max_relaxations:
         nxt = relax_round(rnd, fixed, ladder, caps)
         if nxt is None:
             break

@@ -7,6 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
+from missionplan.bench.instances import random_instance
 from missionplan.errors import ThresholdRelaxedWarning
 from missionplan.graph.build import build_fpg
 from missionplan.graph.fpg import Thresholds
@@ -60,3 +61,19 @@ def test_candidate_pairs_are_step5_pairs() -> None:
     assert np.array_equal(cand, cand.T)
     pairs = {(int(p), int(q)) for p, q in zip(*np.nonzero(np.triu(cand)), strict=True)}
     assert pairs == {(0, 2), (1, 2), (2, 3)}
+
+
+@pytest.mark.parametrize(
+    ("seed", "n_uavs", "n_targets", "n_threats"),
+    [(3, 7, 8, 7), (19, 5, 15, 14), (52, 8, 21, 10), (126, 3, 3, 3), (136, 8, 10, 24)],
+)
+def test_every_uav_that_can_reach_a_target_gets_an_fpg_edge(
+    seed: int, n_uavs: int, n_targets: int, n_threats: int
+) -> None:
+    """The iteration also relaxes until no UAV is cut off from every target (these seeds were)."""
+    sc = random_instance(
+        seed, n_targets=n_targets, n_uavs=n_uavs, n_threats=n_threats, size=20_000.0
+    )
+    fpg = build_fpg(sc, PlannerParams())
+    reach = np.isfinite(fpg.leg_cost[:n_uavs, n_uavs:]).any(axis=1)
+    assert reach.all()

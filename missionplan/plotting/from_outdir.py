@@ -243,6 +243,7 @@ def plan_from_outdir(path: str | os.PathLike[str]) -> OutdirPlan:
     params = PlannerParams(
         method=method if method in ("te", "pe", "two-stage") else "two-stage",
         refine=bool(summary.get("refine", True)),
+        polish=bool(summary.get("polish", False)),
     )
     plan = Plan(
         scenario=scenario,

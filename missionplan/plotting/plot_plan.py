@@ -46,10 +46,12 @@ def legend_layout(n_entries: int) -> tuple[int, float]:
 
 
 def plan_title(plan: Plan) -> str:
-    """``"<scenario> · Two-Stage + refinement · max path 52.3 km"``."""
+    """``"<scenario> · Two-Stage + refinement + polish · max path 52.3 km"``."""
     method = METHOD_LABELS.get(plan.params.method, plan.params.method)
     if plan.params.refine:
         method += " + refinement"
+        if plan.params.polish:
+            method += " + polish"
     return f"{plan.scenario.name} · {method} · max path {plan.max_length / 1000:.1f} km"
 
 

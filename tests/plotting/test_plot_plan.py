@@ -42,6 +42,21 @@ def test_title_names_scenario_method_and_max_length() -> None:
     assert f"{plan.max_length / 1000:.1f} km" in t
 
 
+def test_title_says_which_improvements_ran() -> None:
+    """Refinement and polish appear in the title only when they ran."""
+    from dataclasses import replace
+
+    plan = hand_plan()
+    for refine, polish, words in (
+        (False, True, ()),
+        (True, False, ("refinement",)),
+        (True, True, ("refinement", "polish")),
+    ):
+        t = plan_title(replace(plan, params=replace(plan.params, refine=refine, polish=polish)))
+        assert all(w in t for w in words)
+        assert ("polish" in t) == ("polish" in words) and ("refinement" in t) == bool(words)
+
+
 def test_graph_layers_draw_all_then_kept_edges() -> None:
     """The graph layer draws every AWG edge, the REG layer only the kept ones."""
     plan = hand_plan()

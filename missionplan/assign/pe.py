@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from missionplan.assign.state import AssignmentState, check_reachable
+from missionplan.assign.cost import Routes
+from missionplan.assign.state import AssignmentState, run_assignment
 from missionplan.assign.te import te_cycle
 from missionplan.graph.fpg import FeasiblePathsGraph
 from missionplan.scenario.params import PlannerParams
 
-__all__ = ["path_equalization", "pe_step"]
+__all__ = ["equalize_paths", "path_equalization", "pe_step"]
 
 
 def pe_step(state: AssignmentState) -> None:
@@ -31,9 +32,20 @@ def pe_step(state: AssignmentState) -> None:
     raise AssertionError("unreachable target slipped past check_reachable")
 
 
-def path_equalization(
-    fpg: FeasiblePathsGraph, params: PlannerParams
-) -> tuple[tuple[int, ...], ...]:
+def equalize_paths(state: AssignmentState, theta_xi: float = 0.0) -> None:
+    """PE steps I and II while ξ(t) ≥ ``theta_xi`` (eq. 5).
+
+    With the default ``theta_xi = 0`` (ξ ≥ 0 always holds) this is all of PE; with the
+    Two Stage threshold it is that method's Stage I. ξ(t) never grows (each step assigns
+    one target), so once it drops below ``theta_xi`` Stage I is over for good.
+    """
+    if state.n_available and state.xi() >= theta_xi:
+        te_cycle(state)  # step I
+    while state.n_available and state.xi() >= theta_xi:
+        pe_step(state)  # step II
+
+
+def path_equalization(fpg: FeasiblePathsGraph, params: PlannerParams) -> Routes:
     """Assign every target by PE (steps I and II).
 
     Raises
@@ -41,10 +53,4 @@ def path_equalization(
     missionplan.errors.PlanningError
         If some target cannot be reached by any UAV.
     """
-    check_reachable(fpg)
-    state = AssignmentState(fpg, params.return_home)
-    if state.n_available:
-        te_cycle(state)  # step I
-    while state.n_available:
-        pe_step(state)  # step II
-    return state.result()
+    return run_assignment(fpg, params.return_home, equalize_paths)

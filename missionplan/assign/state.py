@@ -13,12 +13,15 @@ nearest, but it is counted in λ_i and λ_i^+, the quantities that are compared.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
+from missionplan.assign.cost import Routes
 from missionplan.errors import PlanningError
 from missionplan.graph.fpg import FeasiblePathsGraph
 
-__all__ = ["AssignmentState", "check_reachable"]
+__all__ = ["AssignmentState", "check_reachable", "run_assignment"]
 
 
 def check_reachable(fpg: FeasiblePathsGraph) -> None:
@@ -107,5 +110,23 @@ class AssignmentState:
             return np.zeros(self.n_uavs, dtype=bool)
         return np.isfinite(self.costs(np.arange(self.n_uavs))).any(axis=1)
 
-    def result(self) -> tuple[tuple[int, ...], ...]:
+    def result(self) -> Routes:
         return tuple(tuple(r) for r in self.routes)
+
+
+def run_assignment(
+    fpg: FeasiblePathsGraph, return_home: bool, steps: Callable[[AssignmentState], None]
+) -> Routes:
+    """Check reachability, run ``steps`` on a fresh state, return the frozen routes.
+
+    The frame every method (TE, PE, Two-Stage) shares: ``steps`` must assign every target.
+
+    Raises
+    ------
+    missionplan.errors.PlanningError
+        If some target cannot be reached by any UAV (:func:`check_reachable`).
+    """
+    check_reachable(fpg)
+    state = AssignmentState(fpg, return_home)
+    steps(state)
+    return state.result()

@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from missionplan.assign.state import AssignmentState, check_reachable
+from missionplan.assign.cost import Routes
+from missionplan.assign.state import AssignmentState, run_assignment
 from missionplan.graph.fpg import FeasiblePathsGraph
 from missionplan.scenario.params import PlannerParams
 
@@ -45,9 +46,7 @@ def te_cycle(state: AssignmentState) -> None:
         waiting = np.delete(waiting, winners)
 
 
-def target_equalization(
-    fpg: FeasiblePathsGraph, params: PlannerParams
-) -> tuple[tuple[int, ...], ...]:
+def target_equalization(fpg: FeasiblePathsGraph, params: PlannerParams) -> Routes:
     """Assign every target by TE (step I: repeat cycles Ia-Ic until all are assigned).
 
     Raises
@@ -55,8 +54,10 @@ def target_equalization(
     missionplan.errors.PlanningError
         If some target cannot be reached by any UAV.
     """
-    check_reachable(fpg)
-    state = AssignmentState(fpg, params.return_home)
+    return run_assignment(fpg, params.return_home, _te_cycles)
+
+
+def _te_cycles(state: AssignmentState) -> None:
+    """TE cycles until no target is available."""
     while state.n_available:
         te_cycle(state)
-    return state.result()

@@ -26,9 +26,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from missionplan.assign.pe import pe_step
-from missionplan.assign.state import AssignmentState, check_reachable
-from missionplan.assign.te import te_cycle
+from missionplan.assign.cost import Routes
+from missionplan.assign.pe import equalize_paths
+from missionplan.assign.state import AssignmentState, run_assignment
 from missionplan.graph.fpg import FeasiblePathsGraph
 from missionplan.scenario.params import PlannerParams
 
@@ -55,21 +55,21 @@ def stage_two_step(state: AssignmentState) -> bool:
     return False
 
 
-def two_stage(fpg: FeasiblePathsGraph, params: PlannerParams) -> tuple[tuple[int, ...], ...]:
+def two_stage(fpg: FeasiblePathsGraph, params: PlannerParams) -> Routes:
     """Assign every target by the Two Stage method with threshold ``params.theta_xi``.
+
+    Stage I is PE while ξ(t) ≥ θ_ξ (:func:`~missionplan.assign.pe.equalize_paths`);
+    ξ never grows, so the rest is Stage II.
 
     Raises
     ------
     missionplan.errors.PlanningError
         If some target cannot be reached by any UAV.
     """
-    check_reachable(fpg)
-    state = AssignmentState(fpg, params.return_home)
-    if state.n_available and state.xi() >= params.theta_xi:
-        te_cycle(state)  # Stage I, PE step I
-    while state.n_available:
-        if state.xi() >= params.theta_xi:
-            pe_step(state)  # Stage I, PE step II
-        else:
+
+    def steps(state: AssignmentState) -> None:
+        equalize_paths(state, params.theta_xi)  # Stage I
+        while state.n_available:
             stage_two_step(state)  # Stage II
-    return state.result()
+
+    return run_assignment(fpg, params.return_home, steps)

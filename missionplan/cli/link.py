@@ -33,6 +33,9 @@ __all__ = ["register", "mock", "upload", "download"]
 
 _TYPES = {"mission": 0, "fence": 1, "rally": 2}
 
+_SIGNING_KEY = click.option("--signing-key", help="MAVLink 2 signing key, 64 hex digits.")
+"""``--signing-key``, the same option on mock, upload and download (see :func:`_key`)."""
+
 
 def _key(hex_key: str | None) -> bytes | None:
     from missionplan.link.codec import parse_signing_key
@@ -73,7 +76,7 @@ def _key(hex_key: str | None) -> bytes | None:
 @click.option(
     "--save", "save_dir", type=click.Path(file_okay=False), help="Write accepted lists here."
 )
-@click.option("--signing-key", help="MAVLink 2 signing key, 64 hex digits.")
+@_SIGNING_KEY
 @click.option(
     "--duration",
     type=click.FloatRange(0),
@@ -261,7 +264,7 @@ def _parse_links(values: tuple[str, ...]) -> dict[str, str]:
     type=click.IntRange(0, 100),
     help="Protocol retries per step (spec default 5).",
 )
-@click.option("--signing-key", help="MAVLink 2 signing key, 64 hex digits.")
+@_SIGNING_KEY
 @click.option("--quiet", "-q", is_flag=True, help="No progress and no table.")
 def upload(
     outdir: str,
@@ -284,8 +287,9 @@ def upload(
     )
 
     files = read_outdir(outdir)
-    conns = default_links(files, base_port) | _parse_links(links)
-    unknown = sorted(set(_parse_links(links)) - {f.uav for f in files})
+    given = _parse_links(links)
+    conns = default_links(files, base_port) | given
+    unknown = sorted(set(given) - {f.uav for f in files})
     if unknown:
         raise ScenarioError(
             f"--link for unknown UAV(s) {', '.join(unknown)}", fix="use ids from summary.json"
@@ -336,7 +340,7 @@ def upload(
 )
 @click.option("--timeout", default=10.0, show_default=True, type=click.FloatRange(0.1))
 @click.option("--retries", default=5, show_default=True, type=click.IntRange(0, 100))
-@click.option("--signing-key", help="MAVLink 2 signing key, 64 hex digits.")
+@_SIGNING_KEY
 def download(
     conn: str,
     sysid: int,

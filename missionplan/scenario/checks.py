@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from missionplan.errors import ScenarioError
-from missionplan.scenario.diagnostics import entry_path
+from missionplan.scenario.diagnostics import entry_error, entry_path
 from missionplan.scenario.model import Area
 from missionplan.scenario.source import YamlDocument
 
@@ -43,15 +43,7 @@ Loc = tuple[str | int, ...]
 
 def located_error(doc: YamlDocument, loc: Loc, problem: str, fix: str) -> ScenarioError:
     """A one-line error for the entry at ``loc`` of ``doc``, with its line and column."""
-    mark = doc.mark(loc)
-    return ScenarioError(
-        problem,
-        file=doc.path,
-        entry=entry_path(loc, doc.data) or None,
-        fix=fix,
-        line=mark[0] if mark else None,
-        column=mark[1] if mark else None,
-    )
+    return entry_error(doc, loc, problem, fix, doc.mark(loc))
 
 
 def check_unique_ids(doc: YamlDocument, key: str, ids: Sequence[str], word: str) -> None:

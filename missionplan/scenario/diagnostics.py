@@ -26,7 +26,7 @@ from pydantic_core import ErrorDetails
 from missionplan.errors import ScenarioError
 from missionplan.scenario.source import YamlDocument
 
-__all__ = ["entry_path", "scenario_error", "describe_value"]
+__all__ = ["entry_path", "entry_error", "scenario_error", "describe_value"]
 
 _POINT_HINT = {
     "local": "write it as [x, y] (metres east, north of the origin), or set frame: geodetic",
@@ -379,8 +379,23 @@ def scenario_error(
     if len(errors) > 1:
         n = len(errors) - 1
         problem += f" (and {n} more problem{'s' if n > 1 else ''})"
-    mark = _mark(first, doc)
     loc = first["loc"][:-1] if first["type"] == "invalid_key" else first["loc"]
+    return entry_error(doc, loc, problem, fix, _mark(first, doc))
+
+
+def entry_error(
+    doc: YamlDocument,
+    loc: Sequence[str | int],
+    problem: str,
+    fix: str | None,
+    mark: tuple[int, int] | None,
+) -> ScenarioError:
+    """The one-line error for the entry at ``loc`` of ``doc``, at ``mark`` (line, column).
+
+    Shared by the schema errors here and the cross-entry checks
+    (:func:`missionplan.scenario.checks.located_error`); ``mark`` is passed in because a
+    schema error on a key points at the key, not at its value.
+    """
     return ScenarioError(
         problem,
         file=doc.path,

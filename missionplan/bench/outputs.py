@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import os
 import platform
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 
 from missionplan.bench.runs import RunRecord, write_runs_csv
-from missionplan.bench.table import SERIES, aggregate, aggregate_improvement, paper_tables
+from missionplan.bench.table import SERIES, Cell, aggregate, aggregate_improvement, paper_tables
 from missionplan.plotting.plot_bench_metric import plot_bench_metric
 
 __all__ = ["write_paper_outputs", "machine_note", "PAPER_FILES"]
@@ -32,10 +32,18 @@ def machine_note() -> str:
     )
 
 
-def _figure(path: Path, draw: object, dpi: int) -> None:
+def _figure(
+    path: Path,
+    cells: Mapping[tuple, Cell],
+    series: Sequence[tuple[str, bool | None]],
+    ylabel: str,
+    title: str,
+    dpi: int,
+) -> None:
+    """One §2 figure (:func:`plot_bench_metric` on a 7 x 5 in canvas) saved to ``path``."""
     fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
     try:
-        draw(ax)  # type: ignore[operator]
+        plot_bench_metric(cells, series, ax=ax, ylabel=ylabel, title=title)
         fig.savefig(path, dpi=dpi, metadata={"Software": None})
     finally:
         plt.close(fig)
@@ -60,41 +68,27 @@ def write_paper_outputs(
     used = "threats unused" if dist == "euclidean" else "Voronoi/REG paths around threats"
     n_seeds = len({r.seed for r in records})
     note = f"8 UAVs, 40 threats, 40 km square, {n_seeds} seeds; {dist} distances ({used})"
-    max_cells = aggregate(records, lambda r: r.max_km)
-    gain_cells = aggregate_improvement(records)
-    gap_cells = aggregate(records, lambda r: r.max_minus_mean_km)
     methods: list[tuple[str, bool | None]] = [(m, None) for m in ("te", "pe", "two-stage")]
-    _figure(
-        paths[2],
-        lambda ax: plot_bench_metric(
-            max_cells,
+    figures = (
+        (
+            aggregate(records, lambda r: r.max_km),
             list(SERIES),
-            ax=ax,
-            ylabel="max path length max λ_i (km)",
-            title=f"Maximum path length (cf. Fig. 1.2)\n{note}",
+            "max path length max λ_i (km)",
+            "Maximum path length (cf. Fig. 1.2)",
         ),
-        dpi,
-    )
-    _figure(
-        paths[3],
-        lambda ax: plot_bench_metric(
-            gain_cells,
+        (
+            aggregate_improvement(records),
             methods,
-            ax=ax,
-            ylabel="max λ_i without − with refinement (km)",
-            title=f"Improvement from refinement (cf. Fig. 1.3)\n{note}",
+            "max λ_i without − with refinement (km)",
+            "Improvement from refinement (cf. Fig. 1.3)",
         ),
-        dpi,
-    )
-    _figure(
-        paths[4],
-        lambda ax: plot_bench_metric(
-            gap_cells,
+        (
+            aggregate(records, lambda r: r.max_minus_mean_km),
             list(SERIES),
-            ax=ax,
-            ylabel="max λ_i − mean λ_i (km)",
-            title=f"Max minus mean path length (cf. Fig. 1.4)\n{note}",
+            "max λ_i − mean λ_i (km)",
+            "Max minus mean path length (cf. Fig. 1.4)",
         ),
-        dpi,
     )
+    for path, (cells, series, ylabel, title) in zip(paths[2:], figures, strict=True):
+        _figure(path, cells, series, ylabel, f"{title}\n{note}", dpi)
     return paths

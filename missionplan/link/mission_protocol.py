@@ -346,7 +346,6 @@ class MissionServer(_Machine):
         self.current_seq = 0
         self._store: dict[int, tuple[MissionItem, ...]] = {MISSION: (), FENCE: (), RALLY: ()}
         self._up: _Upload | None = None
-        self._serving: tuple[Peer, int] | None = None
         self._last_done: tuple[Peer, int, int] | None = None
 
     # ---- state views
@@ -376,6 +375,10 @@ class MissionServer(_Machine):
     def _abort(self, result: int) -> None:
         assert self._up is not None
         self._events.append(UploadAborted(self._up.mission_type, int(result)))
+        self._idle()
+
+    def _idle(self) -> None:
+        """End any transfer: IDLE, no upload in progress, no timer armed."""
         self._up = None
         self.state = ServerState.IDLE
         self._deadline = None
@@ -397,11 +400,9 @@ class MissionServer(_Machine):
             return
         if self.state is ServerState.RECEIVING:
             self._up = None
-        self._serving = None
         if msg.count == 0:
             self._clear(mt)
-            self.state = ServerState.IDLE
-            self._deadline = None
+            self._idle()
             self._ack(peer, Result.ACCEPTED, mt)
             self._events.append(MissionStored(mt, self.items(mt), peer))
             return
@@ -452,9 +453,7 @@ class MissionServer(_Machine):
             self.current_seq = 1 if self.firmware == "ardupilot" else 0
         self._ack(peer, Result.ACCEPTED, up.mission_type)
         self._events.append(MissionStored(up.mission_type, self.items(up.mission_type), peer))
-        self._up = None
-        self.state = ServerState.IDLE
-        self._deadline = None
+        self._idle()
 
     def _busy(self, peer: Peer, mission_type: int) -> bool:
         """During an upload: DENIED for other peers; the uploader itself abandons it.
@@ -481,7 +480,6 @@ class MissionServer(_Machine):
         n = len(self.items(msg.mission_type))
         self._out.append(Outgoing(MissionCount(n, msg.mission_type), peer))
         if n:
-            self._serving = (peer, msg.mission_type)
             self.state = ServerState.SENDING
             self._deadline = now + self.timeouts.ack
         else:
@@ -503,9 +501,7 @@ class MissionServer(_Machine):
 
     def _on_ack(self, msg: MissionAck, peer: Peer, now: float) -> None:
         if self.state is ServerState.SENDING:
-            self.state = ServerState.IDLE
-            self._serving = None
-            self._deadline = None
+            self._idle()
         elif (
             self.state is ServerState.RECEIVING
             and self._up
@@ -528,9 +524,7 @@ class MissionServer(_Machine):
             return
         for mt in types:
             self._clear(mt)
-        self.state = ServerState.IDLE
-        self._serving = None
-        self._deadline = None
+        self._idle()
         self._ack(peer, Result.ACCEPTED, msg.mission_type)
 
     def _clear(self, mission_type: int) -> None:
@@ -554,9 +548,7 @@ class MissionServer(_Machine):
     def _timer(self, now: float) -> None:
         if self.state is ServerState.SENDING:
             # Tolerate a missing final ACK after a download (MAVProxy never sends it).
-            self.state = ServerState.IDLE
-            self._serving = None
-            self._deadline = None
+            self._idle()
             return
         up = self._up
         if self.state is not ServerState.RECEIVING or up is None:
@@ -608,6 +600,11 @@ class _GcsMachine(_Machine):
         self.state = self._failed_state  # type: ignore[attr-defined]
         self._deadline = None
         self._events.append(self._failed_event(reason, result))  # type: ignore[attr-defined]
+
+    def _fail_on_ack(self, result: int) -> None:
+        """A refusing MISSION_ACK ends the transfer; the reason names the result."""
+        name = Result(result).name if result in Result._value2member_map_ else str(result)
+        self._fail(f"vehicle answered MISSION_ACK {name}", result, False)
 
     def receive(self, msg: Any, peer: Peer, now: float) -> None:
         """As :meth:`_Machine.receive`, ignoring other systems and other mission types."""
@@ -690,8 +687,7 @@ class MissionUploader(_GcsMachine):
             self._deadline = None
             self._events.append(UploadComplete(self.mission_type, len(self._items)))
             return
-        name = Result(res).name if res in Result._value2member_map_ else str(res)
-        self._fail(f"vehicle answered MISSION_ACK {name}", res, False)
+        self._fail_on_ack(res)
 
     def _timer(self, now: float) -> None:
         if self.state not in (UploaderState.COUNTING, UploaderState.SENDING):
@@ -775,10 +771,7 @@ class MissionDownloader(_GcsMachine):
     def _on_ack(self, msg: MissionAck, peer: Peer, now: float) -> None:
         if msg.result in (Result.ACCEPTED, Result.INVALID_SEQUENCE):
             return
-        name = (
-            Result(msg.result).name if msg.result in Result._value2member_map_ else str(msg.result)
-        )
-        self._fail(f"vehicle answered MISSION_ACK {name}", msg.result, False)
+        self._fail_on_ack(msg.result)
 
     def _finish(self) -> None:
         self._send(MissionAck(int(Result.ACCEPTED), self.mission_type))

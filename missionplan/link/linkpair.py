@@ -94,16 +94,13 @@ class LinkPair:
 
     def run(self, until: tuple[type, ...], max_time: float = 600.0) -> Any:
         """Step until the GCS emits an event of a type in ``until``; returns it (or None)."""
-        while self.now <= max_time:
-            for ev in self.gcs_events:
-                if isinstance(ev, until):
-                    return ev
-            if not self.step():
-                break
-        for ev in self.gcs_events:
-            if isinstance(ev, until):
-                return ev
-        return None
+        while self.now <= max_time and self._first(until) is None and self.step():
+            pass
+        return self._first(until)
+
+    def _first(self, types: tuple[type, ...]) -> Any:
+        """The first GCS event so far of a type in ``types``, or None."""
+        return next((ev for ev in self.gcs_events if isinstance(ev, types)), None)
 
     def settle(self, max_time: float = 600.0) -> None:
         """Step until no timer or message is pending (both sides quiet)."""

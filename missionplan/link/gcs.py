@@ -185,14 +185,19 @@ class GcsLink:
                     self.firmware = FIRMWARE_BY_AUTOPILOT.get(self.autopilot, "generic")
                     return self.firmware
 
-    def _run(
-        self, machine: Any, done: tuple[type, ...], progress: ProgressFn | None, stage: str
-    ) -> Any:
+    def _run(self, machine: Any, done: type, progress: ProgressFn | None, stage: str) -> Any:
+        """Drive ``machine`` until it emits its ``done`` event (a ``*Complete``); return it.
+
+        A failure event (``UploadFailed`` / ``DownloadFailed``) is raised as
+        :class:`TransferError`, with a signing hint when the vehicle went silent.
+        """
         while True:
             now = time.monotonic()
             for o in machine.pop_outgoing():
                 self._send(o.msg, o.peer)
             for ev in machine.pop_events():
+                if isinstance(ev, UploadFailed | DownloadFailed):
+                    raise TransferError(ev.reason + self._timeout_hint(ev.result), ev.result)
                 if isinstance(ev, done):
                     return ev
             if progress is not None:
@@ -221,10 +226,7 @@ class GcsLink:
         """
         m = MissionUploader(self._need_vehicle(), self.timeouts)
         m.start_upload_of_type(tuple(items), mission_type, time.monotonic())
-        ev = self._run(m, (UploadComplete, UploadFailed), progress, "upload")
-        if isinstance(ev, UploadFailed):
-            raise TransferError(ev.reason + self._timeout_hint(ev.result), ev.result)
-        return ev.count
+        return self._run(m, UploadComplete, progress, "upload").count
 
     def download(
         self, mission_type: int, progress: ProgressFn | None = None
@@ -232,10 +234,7 @@ class GcsLink:
         """Download the vehicle's list of ``mission_type``."""
         m = MissionDownloader(self._need_vehicle(), self.timeouts)
         m.start_download(mission_type, time.monotonic())
-        ev = self._run(m, (DownloadComplete, DownloadFailed), progress, "download")
-        if isinstance(ev, DownloadFailed):
-            raise TransferError(ev.reason + self._timeout_hint(ev.result), ev.result)
-        return ev.items
+        return self._run(m, DownloadComplete, progress, "download").items
 
     def request_home(self, timeout: float = 1.5, tries: int = 3) -> tuple[int, int, float] | None:
         """Ask for HOME_POSITION (MAV_CMD_REQUEST_MESSAGE 512, param1 = 242).

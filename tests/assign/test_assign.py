@@ -22,11 +22,10 @@ from missionplan.scenario.params import PlannerParams
     home=st.booleans(),
 )
 def test_every_target_assigned_exactly_once(
-    method: str, n_uavs: int, n_targets: int, seed: int, home: bool
+    random_fpg, method: str, n_uavs: int, n_targets: int, seed: int, home: bool
 ) -> None:
     """Each method assigns every target to exactly one UAV, one route per UAV."""
-    rng = np.random.default_rng(seed)
-    fpg = euclidean_fpg(rng.uniform(0, 100, (n_uavs, 2)), rng.uniform(0, 100, (n_targets, 2)))
+    fpg = random_fpg(seed, n_uavs, n_targets, side=100)
     out = assign(fpg, PlannerParams(method=method, return_home=home))
     assert len(out) == n_uavs
     assert sorted(t for r in out for t in r) == list(range(n_targets))
@@ -73,10 +72,9 @@ def test_targets_but_no_uav_raises() -> None:
 
 
 @pytest.mark.parametrize("method", sorted(ASSIGNERS))
-def test_deterministic(method: str) -> None:
+def test_deterministic(random_fpg, method: str) -> None:
     """Assignment is a pure function of its inputs."""
-    rng = np.random.default_rng(9)
-    fpg = euclidean_fpg(rng.uniform(0, 9, (3, 2)), rng.uniform(0, 9, (20, 2)))
+    fpg = random_fpg(9, 3, 20, side=9)
     p = PlannerParams(method=method)
     assert assign(fpg, p) == assign(fpg, p)
 

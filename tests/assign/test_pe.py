@@ -43,15 +43,14 @@ def test_return_home_counts_in_cumulative_length() -> None:
     assert chosen == [0, 1]
 
 
-def test_pe_balances_better_than_te_on_random_instances() -> None:
+def test_pe_balances_better_than_te_on_random_instances(random_fpg) -> None:
     """Averaged over random instances PE's max path is below TE's (paper Fig. 2)."""
     from missionplan.assign.cost import route_lengths
     from missionplan.assign.te import target_equalization
 
     te_max, pe_max = [], []
     for seed in range(20):
-        rng = np.random.default_rng(seed)
-        fpg = euclidean_fpg(rng.uniform(0, 40, (8, 2)), rng.uniform(0, 40, (48, 2)))
+        fpg = random_fpg(seed, 8, 48)
         te_max.append(route_lengths(fpg, target_equalization(fpg, P), False).max())
         pe_max.append(route_lengths(fpg, path_equalization(fpg, P), False).max())
     assert np.mean(pe_max) < np.mean(te_max)

@@ -19,10 +19,9 @@ def test_two_clusters_each_uav_gets_its_cluster() -> None:
     assert target_equalization(fpg, P) == ((0, 2), (1, 3))
 
 
-def test_counts_differ_by_at_most_one() -> None:
+def test_counts_differ_by_at_most_one(random_fpg) -> None:
     """TE gives every UAV the same number of targets, up to one."""
-    rng = np.random.default_rng(3)
-    fpg = euclidean_fpg(rng.uniform(0, 100, (4, 2)), rng.uniform(0, 100, (23, 2)))
+    fpg = random_fpg(3, 4, 23, side=100)
     counts = [len(r) for r in target_equalization(fpg, P)]
     assert max(counts) - min(counts) <= 1
     assert sum(counts) == 23

@@ -50,25 +50,23 @@ def test_stage_two_fallback_picks_least_bad_not_last_examined() -> None:
     assert state.result() == ((), (0,), ())
 
 
-def test_whole_run_in_stage_two_when_xi_starts_below_threshold() -> None:
+def test_whole_run_in_stage_two_when_xi_starts_below_threshold(random_fpg) -> None:
     """With θ_ξ above N_T/N_U, Stage II assigns everything and still covers each target."""
-    rng = np.random.default_rng(5)
-    fpg = euclidean_fpg(rng.uniform(0, 50, (3, 2)), rng.uniform(0, 50, (7, 2)))
+    fpg = random_fpg(5, 3, 7, side=50)
     out = two_stage(fpg, PlannerParams(method="two-stage", theta_xi=100.0))
     assert sorted(t for r in out for t in r) == list(range(7))
 
 
-def test_theta_xi_zero_is_plain_pe() -> None:
+def test_theta_xi_zero_is_plain_pe(random_fpg) -> None:
     """With θ_ξ = 0, ξ ≥ θ_ξ always holds and Two-Stage reproduces PE exactly."""
     from missionplan.assign.pe import path_equalization
 
-    rng = np.random.default_rng(11)
-    fpg = euclidean_fpg(rng.uniform(0, 50, (4, 2)), rng.uniform(0, 50, (30, 2)))
+    fpg = random_fpg(11, 4, 30, side=50)
     p = PlannerParams(method="two-stage", theta_xi=0.0)
     assert two_stage(fpg, p) == path_equalization(fpg, p)
 
 
-def test_two_stage_beats_pe_on_average() -> None:
+def test_two_stage_beats_pe_on_average(random_fpg) -> None:
     """Averaged over seeds, Two-Stage's max path is not worse than PE's (paper Fig. 2)."""
     from missionplan.assign.cost import route_lengths
     from missionplan.assign.pe import path_equalization
@@ -76,8 +74,7 @@ def test_two_stage_beats_pe_on_average() -> None:
     p = PlannerParams()
     ts, pe = [], []
     for seed in range(10):
-        rng = np.random.default_rng(seed)
-        fpg = euclidean_fpg(rng.uniform(0, 40, (8, 2)), rng.uniform(0, 40, (48, 2)))
+        fpg = random_fpg(seed, 8, 48)
         ts.append(route_lengths(fpg, two_stage(fpg, p), False).max())
         pe.append(route_lengths(fpg, path_equalization(fpg, p), False).max())
     assert np.mean(ts) < np.mean(pe)

@@ -14,11 +14,6 @@ from missionplan.refine import more_equal, refine
 from missionplan.scenario.params import PlannerParams
 
 
-def random_fpg(seed: int, n_uavs: int, n_targets: int):
-    rng = np.random.default_rng(seed)
-    return euclidean_fpg(rng.uniform(0, 40, (n_uavs, 2)), rng.uniform(0, 40, (n_targets, 2)))
-
-
 def test_more_equal_rule() -> None:
     """Accept a strictly shorter pair maximum, or an equal maximum with a smaller total."""
     assert more_equal((10.0, 4.0), (9.0, 8.0))
@@ -38,7 +33,7 @@ def test_more_equal_rule() -> None:
     home=st.booleans(),
 )
 def test_never_increases_max_and_keeps_targets(
-    seed: int, n_uavs: int, n_targets: int, method: str, home: bool
+    random_fpg, seed: int, n_uavs: int, n_targets: int, method: str, home: bool
 ) -> None:
     """Refinement keeps each target exactly once and never lengthens the longest path."""
     fpg = random_fpg(seed, n_uavs, n_targets)
@@ -53,7 +48,7 @@ def test_never_increases_max_and_keeps_targets(
     assert stats["accepted"] + stats["rejected"] == stats["iterations"]
 
 
-def test_improves_te_on_paper_sized_instance() -> None:
+def test_improves_te_on_paper_sized_instance(random_fpg) -> None:
     """At 48 targets / 8 UAVs refinement shortens TE's max path (paper Fig. 3)."""
     fpg = random_fpg(1, 8, 48)
     p = PlannerParams(method="te")
@@ -63,7 +58,7 @@ def test_improves_te_on_paper_sized_instance() -> None:
     assert route_lengths(fpg, out, False).max() < route_lengths(fpg, routes, False).max()
 
 
-def test_same_seed_same_result_other_seed_other_trajectory() -> None:
+def test_same_seed_same_result_other_seed_other_trajectory(random_fpg) -> None:
     """Same seed gives identical routes and stats; other seeds (usually) differ."""
     fpg = random_fpg(2, 6, 40)
     p = PlannerParams(method="te")
@@ -75,7 +70,7 @@ def test_same_seed_same_result_other_seed_other_trajectory() -> None:
     assert any(o != a for o in others)
 
 
-def test_iteration_cap_is_respected() -> None:
+def test_iteration_cap_is_respected(random_fpg) -> None:
     """With a window too long to fill, refinement stops exactly at max_iterations."""
     fpg = random_fpg(3, 4, 30)
     p = PlannerParams(max_iterations=37, rejection_window=1000)
@@ -84,7 +79,7 @@ def test_iteration_cap_is_respected() -> None:
     assert stats["stopped_by_cap"] == 1 and stats["stopped_by_window"] == 0
 
 
-def test_zero_iterations_returns_input() -> None:
+def test_zero_iterations_returns_input(random_fpg) -> None:
     """max_iterations = 0 leaves the routes untouched."""
     fpg = random_fpg(3, 4, 30)
     p = PlannerParams(max_iterations=0)
@@ -93,7 +88,7 @@ def test_zero_iterations_returns_input() -> None:
     assert out == routes and stats["iterations"] == 0
 
 
-def test_rejection_window_stops_early() -> None:
+def test_rejection_window_stops_early(random_fpg) -> None:
     """A small window with rate 1 stops at the first run of `window` rejections."""
     fpg = random_fpg(4, 4, 30)
     p = PlannerParams(max_iterations=100_000, rejection_window=20, rejection_rate=1.0)
@@ -120,7 +115,7 @@ def test_infeasible_exchange_is_rejected(fpg_from_cost) -> None:
     assert stats["rejected_infeasible"] == stats["iterations"] == 50
 
 
-def test_hand_case_moves_target_to_idle_uav(fpg_from_cost) -> None:
+def test_hand_case_moves_target_to_idle_uav() -> None:
     """UAV 0 flies to t0 then far t1; UAV 1 sits next to t1: refinement hands t1 over."""
     fpg = euclidean_fpg([(0, 0), (100, 1)], [(1, 0), (100, 0)], theta_e=2.0)
     p = PlannerParams(max_iterations=200)
@@ -129,7 +124,7 @@ def test_hand_case_moves_target_to_idle_uav(fpg_from_cost) -> None:
     assert route_lengths(fpg, out, False).tolist() == pytest.approx([1.0, 1.0])
 
 
-def test_theta_e_override_from_params() -> None:
+def test_theta_e_override_from_params(random_fpg) -> None:
     """params.theta_e overrides the FPG's θ_e (a tiny radius leaves no PPE at all)."""
     fpg = random_fpg(5, 3, 20)
     p = PlannerParams(theta_e=1e-6)
@@ -139,7 +134,7 @@ def test_theta_e_override_from_params() -> None:
     assert stats["ppe_pairs"] == 0 and stats["stopped_no_ppe"] == 1
 
 
-def test_wrong_route_count_is_refused() -> None:
+def test_wrong_route_count_is_refused(random_fpg) -> None:
     """One route per UAV is required."""
     fpg = random_fpg(5, 3, 5)
     with pytest.raises(ValueError):

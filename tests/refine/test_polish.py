@@ -21,11 +21,6 @@ OPEN = PlannerParams(return_home=False)
 HOME = PlannerParams(return_home=True)
 
 
-def random_fpg(seed: int, n_uavs: int, n_targets: int):
-    rng = np.random.default_rng(seed)
-    return euclidean_fpg(rng.uniform(0, 40, (n_uavs, 2)), rng.uniform(0, 40, (n_targets, 2)))
-
-
 def objective(fpg, routes, home: bool) -> tuple[float, float]:
     lengths = route_lengths(fpg, routes, home)
     return float(lengths.max(initial=0.0)), float(lengths.sum())
@@ -56,7 +51,7 @@ def test_others_max_excludes_both_routes() -> None:
     home=st.booleans(),
 )
 def test_never_worse_and_keeps_every_target_once(
-    seed: int, n_uavs: int, n_targets: int, method: str, home: bool
+    random_fpg, seed: int, n_uavs: int, n_targets: int, method: str, home: bool
 ) -> None:
     """Polish keeps each target exactly once and never raises max λ (nor (max, Σ))."""
     fpg = random_fpg(seed, n_uavs, n_targets)
@@ -71,7 +66,7 @@ def test_never_worse_and_keeps_every_target_once(
     assert stats["capped"] == 0
 
 
-def test_lowers_the_max_after_two_stage_and_refinement() -> None:
+def test_lowers_the_max_after_two_stage_and_refinement(random_fpg) -> None:
     """On a paper-sized instance (48 targets, 8 UAVs) polish shortens the longest route."""
     fpg = random_fpg(3, 8, 48)
     params = PlannerParams()
@@ -143,7 +138,7 @@ def test_return_home_counts_the_leg_back() -> None:
     assert polish(fpg, [(1, 0)], HOME)[0] == ((1, 0),)
 
 
-def test_is_deterministic_and_idempotent() -> None:
+def test_is_deterministic_and_idempotent(random_fpg) -> None:
     """Same input, same output; polishing a polished plan changes nothing."""
     fpg = random_fpg(11, 6, 60)
     for params in (OPEN, HOME):
@@ -155,7 +150,7 @@ def test_is_deterministic_and_idempotent() -> None:
         assert sum(again[k] for k in ("two_opt", "or_opt", "relocate", "swap")) == 0
 
 
-def test_needs_one_route_per_uav() -> None:
+def test_needs_one_route_per_uav(random_fpg) -> None:
     """A routes tuple of the wrong length is refused."""
     fpg = random_fpg(0, 2, 3)
     with pytest.raises(ValueError, match="one route per UAV"):

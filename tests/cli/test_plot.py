@@ -51,6 +51,38 @@ def scenario_path(tmp_path: Path) -> Path:
     return p
 
 
+@pytest.fixture
+def built(scenario_path: Path, tmp_path: Path):
+    """The scenario planned and written as a build folder: ``(plan, folder)``."""
+    from missionplan.export.bundle import render_bundle
+    from missionplan.export.outdir import write_output_dir
+    from missionplan.missions.mission import build_missions
+    from missionplan.planner import plan
+    from missionplan.scenario.load import load_scenario
+
+    sf = load_scenario(str(scenario_path))
+    p = plan(sf.scenario, sf.params, sf.seed)
+    return p, write_output_dir(tmp_path / "out", render_bundle(p, sf, build_missions(p, sf)))
+
+
+@pytest.fixture
+def plot_spy(monkeypatch) -> dict[str, object]:
+    """What ``plot_plan`` drew, filled in on each call: x label, axes texts, legend lines."""
+    seen: dict[str, object] = {}
+    real = wpp.plot_plan
+
+    def spy(*a, **k):
+        ax = real(*a, **k)
+        seen["xlabel"] = ax.get_xlabel()
+        seen["texts"] = [t.get_text() for t in ax.texts]
+        leg = ax.get_legend()
+        seen["legend"] = [t.get_text() for t in leg.get_texts()] if leg is not None else []
+        return ax
+
+    monkeypatch.setattr(wpp, "plot_plan", spy)
+    return seen
+
+
 def test_plot_scenario_writes_a_png(scenario_path: Path, tmp_path: Path) -> None:
     """Plotting a scenario plans it and writes a decodable PNG at --out."""
     out = tmp_path / "plan.png"
@@ -67,21 +99,11 @@ def test_default_output_is_beside_the_scenario(scenario_path: Path) -> None:
     assert scenario_path.with_suffix(".png").is_file()
 
 
-def test_plot_build_folder_draws_without_replanning(
-    scenario_path: Path, tmp_path: Path, monkeypatch
-) -> None:
+def test_plot_build_folder_draws_without_replanning(built, monkeypatch) -> None:
     """A build output folder is drawn from its files; the planner is not called."""
-    from missionplan.export.bundle import render_bundle
-    from missionplan.export.outdir import write_output_dir
-    from missionplan.missions.mission import build_missions
-    from missionplan.planner import plan
-    from missionplan.scenario.load import load_scenario
-
-    sf = load_scenario(str(scenario_path))
-    p = plan(sf.scenario, sf.params, sf.seed)
-    folder = write_output_dir(tmp_path / "out", render_bundle(p, sf, build_missions(p, sf)))
-
     import missionplan.planner as planner
+
+    p, folder = built
 
     monkeypatch.setattr(planner, "plan", lambda *a, **k: pytest.fail("replanned"))
     r = _run("plot", str(folder), "--dpi", "40")
@@ -90,32 +112,13 @@ def test_plot_build_folder_draws_without_replanning(
     assert f"{p.max_length / 1000:.2f} km" in r.output
 
 
-def test_build_folder_axes_and_note_tell_the_truth(
-    scenario_path: Path, tmp_path: Path, monkeypatch
-) -> None:
+def test_build_folder_axes_and_note_tell_the_truth(built, plot_spy) -> None:
     """A build folder's map names its true axes reference, notes the absent graph layers
     and gives every UAV its summary.json duration."""
-    from missionplan.export.bundle import render_bundle
-    from missionplan.export.outdir import write_output_dir
-    from missionplan.missions.mission import build_missions
-    from missionplan.planner import plan
     from missionplan.plotting.plot_routes import hours_minutes
-    from missionplan.scenario.load import load_scenario
 
-    sf = load_scenario(str(scenario_path))
-    p = plan(sf.scenario, sf.params, sf.seed)
-    folder = write_output_dir(tmp_path / "out", render_bundle(p, sf, build_missions(p, sf)))
-    seen: dict[str, object] = {}
-    real = wpp.plot_plan
-
-    def spy(*a, **k):
-        ax = real(*a, **k)
-        seen["xlabel"] = ax.get_xlabel()
-        seen["texts"] = [t.get_text() for t in ax.texts]
-        seen["legend"] = [t.get_text() for t in ax.get_legend().get_texts()]
-        return ax
-
-    monkeypatch.setattr(wpp, "plot_plan", spy)
+    _, folder = built
+    seen = plot_spy
     r = _run("plot", str(folder), "--dpi", "40")
     assert r.exit_code == 0, r.output
     summary = json.loads((folder / "summary.json").read_text())
@@ -128,19 +131,10 @@ def test_build_folder_axes_and_note_tell_the_truth(
 
 
 def test_scenario_plot_has_origin_axes_and_no_note(
-    scenario_path: Path, tmp_path: Path, monkeypatch
+    scenario_path: Path, tmp_path: Path, plot_spy
 ) -> None:
     """Plotting a scenario counts the axes from its origin and adds no build-folder note."""
-    seen: dict[str, object] = {}
-    real = wpp.plot_plan
-
-    def spy(*a, **k):
-        ax = real(*a, **k)
-        seen["xlabel"] = ax.get_xlabel()
-        seen["texts"] = [t.get_text() for t in ax.texts]
-        return ax
-
-    monkeypatch.setattr(wpp, "plot_plan", spy)
+    seen = plot_spy
     r = _run("plot", str(scenario_path), "--out", str(tmp_path / "p.png"), "--dpi", "40")
     assert r.exit_code == 0, r.output
     assert seen["xlabel"] == "east of origin (km)"

@@ -150,7 +150,7 @@ class Codec:
                 else:
                     self.stats.bad_data += 1
                 continue
-            if mtype == "UNKNOWN" or mtype.startswith("UNKNOWN"):
+            if mtype.startswith("UNKNOWN"):
                 continue
             ts = getattr(m, "target_system", 0)
             tc = getattr(m, "target_component", 0)

@@ -61,7 +61,6 @@ class AssignmentState:
     """Targets assigned so far; see the module docstring."""
 
     def __init__(self, fpg: FeasiblePathsGraph, return_home: bool) -> None:
-        self.fpg = fpg
         self.leg = fpg.leg_cost
         self.return_home = return_home
         self.n_uavs = fpg.n_uavs

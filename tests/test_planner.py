@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from missionplan import UAV, PlannerParams, Scenario, Target, Threat, plan
@@ -159,3 +159,95 @@ def test_routes_stay_inside_the_planning_area() -> None:
             assert np.all(r.polyline[:, 1] >= a.min_y - 1e-6) and np.all(
                 r.polyline[:, 1] <= a.max_y + 1e-6
             )
+
+
+# --- opt-in direct legs between anchors (PlannerParams.direct_legs, not in the paper) ---
+
+
+def _always_direct(scenario, m, *_args, **_kwargs):
+    from missionplan.graph.awg import build_awg
+
+    return build_awg(scenario, m, True)
+
+
+def _plan_direct(sc: Scenario, seed: int, **params):
+    """plan() with direct legs on; forces them in build_fpg's build_awg call as well."""
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr("missionplan.graph.build.build_awg", _always_direct)
+        return plan(sc, PlannerParams(direct_legs=True, **params), seed=seed)
+
+
+def _with_keepouts(sc: Scenario, radius: float) -> Scenario:
+    """Every other threat gets a keep-out ``radius``; anchors inside (or near) one are dropped."""
+    threats = tuple(
+        replace(d, radius=radius if i % 2 == 0 else 0.0) for i, d in enumerate(sc.threats)
+    )
+
+    def clear(xy: tuple[float, float]) -> bool:
+        return all(
+            np.hypot(xy[0] - d.position[0], xy[1] - d.position[1]) > d.radius + 50 for d in threats
+        )
+
+    return replace(
+        sc,
+        threats=threats,
+        uavs=tuple(u for u in sc.uavs if clear(u.start)),
+        targets=tuple(t for t in sc.targets if clear(t.position)),
+    )
+
+
+def test_direct_legs_give_the_straight_line_over_open_ground() -> None:
+    """One UAV, one target 2 km away, threats far to the side: straight with direct legs, longer without."""
+    sc = Scenario(
+        uavs=(UAV("a", (0.0, 0.0)),),
+        targets=(Target("t", (2000.0, 0.0)),),
+        threats=(
+            Threat("d1", (1000.0, 9000.0)),
+            Threat("d2", (-4000.0, 10_000.0)),
+            Threat("d3", (6000.0, 8000.0), radius=500.0),
+        ),
+        area=Area(-6000, -4000, 8000, 12_000),
+    )
+    off = plan(sc, PlannerParams(direct_legs=False), seed=0)
+    on = _plan_direct(sc, seed=0)
+    check_plan(sc, off)
+    check_plan(sc, on)
+    assert on.max_length == pytest.approx(2000.0, abs=1e-6)
+    assert off.max_length > 2000.0 + 1.0
+
+
+def test_direct_legs_paper_scale_with_keepouts_satisfy_every_invariant() -> None:
+    """A 24-target instance with 1.5 km keep-outs plans validly (risk ≤ θ_r, no circle entered)."""
+    sc = _with_keepouts(random_instance(5, n_targets=24), 1500.0)
+    check_plan(sc, _plan_direct(sc, seed=0))
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    seed=st.integers(0, 10_000),
+    n_targets=st.integers(0, 12),
+    n_uavs=st.integers(1, 5),
+    n_threats=st.integers(1, 12),
+    method=st.sampled_from(METHODS),
+)
+def test_direct_legs_random_scenarios_with_keepouts_give_valid_plans(
+    seed, n_targets, n_uavs, n_threats, method
+) -> None:
+    """Small random scenarios with keep-out circles satisfy every plan invariant with direct legs."""
+    sc = _with_keepouts(
+        random_instance(
+            seed, n_targets=n_targets, n_uavs=n_uavs, n_threats=n_threats, size=20_000.0
+        ),
+        900.0,
+    )
+    assume(len(sc.uavs) > 0)
+    check_plan(sc, _plan_direct(sc, seed=seed, method=method))
+
+
+def test_direct_legs_same_seed_gives_identical_plans() -> None:
+    """With direct legs on, planning twice with the same scenario and seed gives the same routes."""
+    sc = random_instance(7, n_targets=16)
+    a, b = _plan_direct(sc, seed=4), _plan_direct(sc, seed=4)
+    for ra, rb in zip(a.routes, b.routes, strict=True):
+        assert ra.target_ids == rb.target_ids
+        np.testing.assert_array_equal(ra.polyline, rb.polyline)

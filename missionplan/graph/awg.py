@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from missionplan.graph.augment import anchor_edges
+from missionplan.graph.augment import DIRECT_FACTOR, anchor_edges, direct_edges
 from missionplan.graph.geometry import Box
 from missionplan.graph.risk import edge_risk, keepout_pairs
 from missionplan.graph.voronoi import build_waypoint_graph
@@ -28,7 +28,8 @@ class AugmentedGraph:
     xy:
         (V, 2) node positions; anchors are at their exact scenario coordinates.
     edges:
-        (E, 2) node pairs, WG edges first, then anchor edges (anchor node first).
+        (E, 2) node pairs, WG edges first, then anchor edges (anchor node first), then,
+        with ``direct_legs``, the anchor↔anchor direct legs (lower node first).
     length, risk:
         (E,) l_pq and r_pq (eq. 2).
     blockers:
@@ -51,8 +52,14 @@ class AugmentedGraph:
     box: Box
 
 
-def build_awg(scenario: Scenario, m: int) -> AugmentedGraph:
+def build_awg(scenario: Scenario, m: int, direct_legs: bool = False) -> AugmentedGraph:
     """Steps 1 (WG), 2 (AWG: anchors join ``m`` nearest admissible waypoints) and 3 (risk).
+
+    With ``direct_legs`` (not in the paper) step 2 also adds the straight anchor↔anchor
+    edges of :func:`missionplan.graph.augment.direct_edges` (``DIRECT_FACTOR · m`` per
+    anchor). They are appended after the paper's edges and get their eq. (2) risk and
+    keep-out test here like every other edge, so step 4's θ_r bounds them too. Off, the
+    graph is exactly the paper's.
 
     The scenario must have at least one threat (without threats there is no graph).
     """
@@ -64,7 +71,11 @@ def build_awg(scenario: Scenario, m: int) -> AugmentedGraph:
     n_wp = len(wg.xy)
     ae = anchor_edges(wg.xy, anchors, m, t_xy, t_r)
     xy = np.vstack([wg.xy, anchors])
-    edges = np.vstack([wg.edges, np.column_stack([ae[:, 0] + n_wp, ae[:, 1]])]).astype(np.intp)
+    parts = [wg.edges, np.column_stack([ae[:, 0] + n_wp, ae[:, 1]])]
+    if direct_legs:
+        k_direct = DIRECT_FACTOR * m
+        parts.append(direct_edges(anchors, len(scenario.uavs), k_direct, t_xy, t_r) + n_wp)
+    edges = np.vstack(parts).astype(np.intp)
     a, b = xy[edges[:, 0]], xy[edges[:, 1]]
     length = np.hypot(*(b - a).T)
     risk = edge_risk(a, b, t_xy, scenario.threat_weight)

@@ -61,6 +61,13 @@ class PlannerParams:
         relocate and swap) that only accepts moves lowering (max λ_i, Σ λ_i). Not in the
         paper; on by default because operators want the shortest longest route. Only runs
         when ``refine`` is on, so ``refine=False`` is always the paper's raw assignment.
+    direct_legs:
+        Step 2 also joins each anchor (UAV start or target) by a straight edge to its
+        ``2·m`` nearest other anchors that are clear of every keep-out circle (no UAV↔UAV
+        edges; :func:`missionplan.graph.augment.direct_edges`). Not in the paper: it
+        removes the detours over Voronoi vertices between anchors with open ground
+        between them. The edges get their eq. (2) risk and pass step 4's θ_r like every
+        edge, so the risk bound is unchanged. Off by default (the paper's graph).
     """
 
     method: Method = "two-stage"
@@ -80,6 +87,7 @@ class PlannerParams:
     max_relaxations: int = 12
     return_home: bool = False
     polish: bool = True
+    direct_legs: bool = False
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:

@@ -173,6 +173,7 @@ class PlannerEntry(_Entry):
     max_relaxations: _Count = _PLANNER["max_relaxations"]
     return_home: StrictBool = _PLANNER["return_home"]
     polish: StrictBool = _PLANNER["polish"]
+    direct_legs: StrictBool = _PLANNER["direct_legs"]
     seed: Annotated[StrictInt, Field(ge=0)] = 0
 
     def params(self) -> PlannerParams:

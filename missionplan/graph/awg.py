@@ -40,6 +40,9 @@ class AugmentedGraph:
         W: the anchors start at node ``W``.
     box:
         The padded box of step 1.
+    n_direct:
+        The last ``n_direct`` edges are the opt-in direct legs (0 without
+        ``direct_legs``); ``edges[:len(edges) - n_direct]`` is the paper's AWG.
     """
 
     xy: np.ndarray
@@ -50,6 +53,7 @@ class AugmentedGraph:
     blocked: np.ndarray
     n_waypoints: int
     box: Box
+    n_direct: int = 0
 
 
 def build_awg(scenario: Scenario, m: int, direct_legs: bool = False) -> AugmentedGraph:
@@ -75,6 +79,7 @@ def build_awg(scenario: Scenario, m: int, direct_legs: bool = False) -> Augmente
     if direct_legs:
         k_direct = DIRECT_FACTOR * m
         parts.append(direct_edges(anchors, len(scenario.uavs), k_direct, t_xy, t_r) + n_wp)
+    n_direct = len(parts[2]) if direct_legs else 0
     edges = np.vstack(parts).astype(np.intp)
     a, b = xy[edges[:, 0]], xy[edges[:, 1]]
     length = np.hypot(*(b - a).T)
@@ -91,4 +96,5 @@ def build_awg(scenario: Scenario, m: int, direct_legs: bool = False) -> Augmente
         blocked=blocked,
         n_waypoints=n_wp,
         box=wg.box,
+        n_direct=n_direct,
     )

@@ -123,6 +123,7 @@ def test_build_awg_direct_legs_only_appends_anchor_edges() -> None:
     n_e = len(base.edges)
     np.testing.assert_array_equal(ext.edges[:n_e], base.edges)
     np.testing.assert_array_equal(ext.risk[:n_e], base.risk)
+    assert base.n_direct == 0 and ext.n_direct == len(ext.edges) - n_e
     extra = ext.edges[n_e:]
     assert len(extra) >= len(sc.targets) * DIRECT_FACTOR * 3 // 2
     assert np.all(extra >= base.n_waypoints), "direct legs join anchors only"

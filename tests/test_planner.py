@@ -164,17 +164,9 @@ def test_routes_stay_inside_the_planning_area() -> None:
 # --- opt-in direct legs between anchors (PlannerParams.direct_legs, not in the paper) ---
 
 
-def _always_direct(scenario, m, *_args, **_kwargs):
-    from missionplan.graph.awg import build_awg
-
-    return build_awg(scenario, m, True)
-
-
 def _plan_direct(sc: Scenario, seed: int, **params):
-    """plan() with direct legs on; forces them in build_fpg's build_awg call as well."""
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr("missionplan.graph.build.build_awg", _always_direct)
-        return plan(sc, PlannerParams(direct_legs=True, **params), seed=seed)
+    """plan() with direct legs on."""
+    return plan(sc, PlannerParams(direct_legs=True, **params), seed=seed)
 
 
 def _with_keepouts(sc: Scenario, radius: float) -> Scenario:

@@ -186,7 +186,7 @@ def build_fpg(
     timings: dict[str, float] = {}
     cb.on_stage_start("graph")
     t0 = time.perf_counter()
-    awg = build_awg(scenario, params.m) if scenario.threats else None
+    awg = build_awg(scenario, params.m, params.direct_legs) if scenario.threats else None
     timings["graph"] = time.perf_counter() - t0
     cb.on_stage_end("graph", timings["graph"])
     cb.on_stage_start("paths")

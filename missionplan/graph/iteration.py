@@ -179,7 +179,10 @@ def iterate_thresholds(
     n_u, n_t = len(scenario.uavs), len(scenario.targets)
     phi_eff = min(params.phi, n_u + n_t - 1)
     fixed = fixed_names(params)
-    ladder = risk_ladder(awg.risk[~awg.blocked])
+    # The θ_r ladder comes from the paper's AWG edges only, so the opt-in direct legs
+    # (long edges, hence high eq. (2) risk) cannot loosen the derived θ_r.
+    n_paper = len(awg.edges) - awg.n_direct
+    ladder = risk_ladder(awg.risk[:n_paper][~awg.blocked[:n_paper]])
     w = awg.n_waypoints
     floor = bottleneck_risk(
         len(awg.xy),

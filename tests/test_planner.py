@@ -58,25 +58,28 @@ def test_paper_scale_instance_satisfies_every_invariant(method: str, refine: boo
     check_plan(sc, plan(sc, PlannerParams(method=method, refine=refine), seed=1))
 
 
-def test_keep_out_circles_are_never_entered() -> None:
-    """Routes go around keep-out circles placed between the UAV and its targets."""
-    sc = random_instance(5, n_targets=12)
+def _with_keepouts(sc: Scenario, radius: float, every: int = 2) -> Scenario:
+    """Every ``every``-th threat gets a keep-out ``radius``; anchors inside (or near) one are dropped."""
     threats = tuple(
-        replace(d, radius=1500.0 if i % 3 == 0 else 0.0) for i, d in enumerate(sc.threats)
+        replace(d, radius=radius if i % every == 0 else 0.0) for i, d in enumerate(sc.threats)
     )
 
-    # drop any UAV start or target that falls inside a circle
     def clear(xy: tuple[float, float]) -> bool:
         return all(
             np.hypot(xy[0] - d.position[0], xy[1] - d.position[1]) > d.radius + 50 for d in threats
         )
 
-    sc = replace(
+    return replace(
         sc,
         threats=threats,
         uavs=tuple(u for u in sc.uavs if clear(u.start)),
         targets=tuple(t for t in sc.targets if clear(t.position)),
     )
+
+
+def test_keep_out_circles_are_never_entered() -> None:
+    """Routes go around keep-out circles placed between the UAV and its targets."""
+    sc = _with_keepouts(random_instance(5, n_targets=12), 1500.0, every=3)
     check_plan(sc, plan(sc, seed=0))
 
 
@@ -90,10 +93,12 @@ def test_refinement_never_lengthens_the_longest_path() -> None:
             assert ref.max_length <= base.max_length * (1 + 1e-9)
 
 
-def test_same_seed_gives_identical_plans() -> None:
+@pytest.mark.parametrize("direct_legs", [False, True])
+def test_same_seed_gives_identical_plans(direct_legs: bool) -> None:
     """Planning twice with the same scenario and seed yields the same routes and polylines."""
     sc = random_instance(7, n_targets=24)
-    a, b = plan(sc, seed=4), plan(sc, seed=4)
+    params = PlannerParams(direct_legs=direct_legs)
+    a, b = plan(sc, params, seed=4), plan(sc, params, seed=4)
     for ra, rb in zip(a.routes, b.routes, strict=True):
         assert ra.target_ids == rb.target_ids
         np.testing.assert_array_equal(ra.polyline, rb.polyline)
@@ -169,25 +174,6 @@ def _plan_direct(sc: Scenario, seed: int, **params):
     return plan(sc, PlannerParams(direct_legs=True, **params), seed=seed)
 
 
-def _with_keepouts(sc: Scenario, radius: float) -> Scenario:
-    """Every other threat gets a keep-out ``radius``; anchors inside (or near) one are dropped."""
-    threats = tuple(
-        replace(d, radius=radius if i % 2 == 0 else 0.0) for i, d in enumerate(sc.threats)
-    )
-
-    def clear(xy: tuple[float, float]) -> bool:
-        return all(
-            np.hypot(xy[0] - d.position[0], xy[1] - d.position[1]) > d.radius + 50 for d in threats
-        )
-
-    return replace(
-        sc,
-        threats=threats,
-        uavs=tuple(u for u in sc.uavs if clear(u.start)),
-        targets=tuple(t for t in sc.targets if clear(t.position)),
-    )
-
-
 def test_direct_legs_give_the_straight_line_over_open_ground() -> None:
     """One UAV, one target 2 km away, threats far to the side: straight with direct legs, longer without."""
     sc = Scenario(
@@ -234,12 +220,3 @@ def test_direct_legs_random_scenarios_with_keepouts_give_valid_plans(
     )
     assume(len(sc.uavs) > 0)
     check_plan(sc, _plan_direct(sc, seed=seed, method=method))
-
-
-def test_direct_legs_same_seed_gives_identical_plans() -> None:
-    """With direct legs on, planning twice with the same scenario and seed gives the same routes."""
-    sc = random_instance(7, n_targets=16)
-    a, b = _plan_direct(sc, seed=4), _plan_direct(sc, seed=4)
-    for ra, rb in zip(a.routes, b.routes, strict=True):
-        assert ra.target_ids == rb.target_ids
-        np.testing.assert_array_equal(ra.polyline, rb.polyline)
